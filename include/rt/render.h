@@ -1,0 +1,53 @@
+/*
+ * rt/render.h — rendering an image (or a part of one) into a float buffer.
+ */
+#ifndef RT_RENDER_H
+#define RT_RENDER_H
+
+#include "rt/camera.h"
+#include "rt/shade.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/*
+ * What to render.  Initialise with rt_render_options_init() so that fields
+ * added later get their defaults.
+ *
+ * block_size: one ray per block_size × block_size block of pixels, through
+ * the block's centre, and the whole block filled with its colour (the
+ * textbook's fast preview; 1 = one ray per pixel).  Blocks are aligned to
+ * the image's top-left corner; blocks at the right and bottom edges are cut.
+ *
+ * The region [x0, x1) × [y0, y1) selects the pixels to write, so callers can
+ * split an image into rows or tiles (and render them from several threads).
+ * Blocks stay aligned to the whole image, so any split gives exactly the
+ * same pixels as one call for the whole image.
+ */
+typedef struct rt_render_options {
+    int width, height;     /* image size in pixels, >= 1                    */
+    int block_size;        /* >= 1, at most max(width, height)               */
+    int x0, y0, x1, y1;    /* region; default the whole image               */
+} rt_render_options;
+
+/* Defaults: block_size 1, the whole width × height image. */
+RT_API void rt_render_options_init(rt_render_options *opts, int width, int height);
+
+/*
+ * Renders the region of the image into `rgb`, a caller-owned buffer of
+ * width * height * 3 floats laid out rgb[(y * width + x) * 3 + c], row 0 at
+ * the top; pixels outside the region are not touched.  The colours are
+ * linear and not clamped.
+ * Errors (buffer untouched): RT_ERR_INVALID_ARGUMENT (NULL; width, height
+ * < 1; block_size < 1 or larger than the image; a region outside the image
+ * or empty), RT_ERR_IMAGE_TOO_LARGE (width * height > RT_MAX_PIXELS),
+ * RT_ERR_SCENE_NOT_COMMITTED.
+ */
+RT_API rt_status rt_render(const rt_scene *scene, const rt_camera *cam,
+                           const rt_render_options *opts, float *rgb);
+
+#ifdef __cplusplus
+}
+#endif
+#endif /* RT_RENDER_H */

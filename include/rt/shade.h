@@ -1,0 +1,32 @@
+/*
+ * rt/shade.h — the colour a ray sees.
+ */
+#ifndef RT_SHADE_H
+#define RT_SHADE_H
+
+#include "rt/scene.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/*
+ * The colour seen along `ray` in the committed `scene`: the background
+ * colour when nothing is hit, otherwise at the closest hit, with m the unit
+ * normal turned toward the viewer, v = −dir normalised, s the unit vector to
+ * each light and h = normalise(s + v) (Blinn's halfway vector):
+ *   emissive + ambient_light · ka
+ *   + Σ over lights with m·s > 0 whose shadow feeler is not blocked:
+ *       I · (kd · (m·s) + ks · max(0, m·h)^f)
+ * per R, G, B channel.  The shadow feeler runs from the hit point (offset
+ * off the surface, see docs/numerics.md) to the light and is blocked by any
+ * hit with 0 < t < 1.  Errors: RT_ERR_INVALID_ARGUMENT,
+ * RT_ERR_SCENE_NOT_COMMITTED.  A ray with NaN/Inf or zero direction sees the
+ * background.  Thread-safe.
+ */
+RT_API rt_status rt_shade(const rt_scene *scene, const rt_ray *ray, rt_color *out);
+
+#ifdef __cplusplus
+}
+#endif
+#endif /* RT_SHADE_H */

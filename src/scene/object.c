@@ -1,0 +1,223 @@
+/* rt_object: a generic shape placed by a CTM, with a material. */
+#include <string.h>
+#include "scene/object.h"
+#include "scene/intersection.h"
+
+static rt_status object_new(rt_shape_kind kind, double param, unsigned flags,
+                            rt_object **out)
+{
+    rt_object *o;
+    if (out == NULL)
+        return RT_ERR_INVALID_ARGUMENT;
+    o = rt__malloc(sizeof *o);
+    if (o == NULL)
+        return RT_ERR_OUT_OF_MEMORY;
+    memset(o, 0, sizeof *o);
+    o->kind = kind;
+    o->param = param;
+    o->flags = flags;
+    o->ctm = rt_mat4_identity();
+    o->inv = o->ctm;
+    rt_material_init(&o->material);
+    *out = o;
+    return RT_OK;
+}
+
+rt_status rt_object_create_sphere(rt_object **out) { return object_new(RT_SHAPE_SPHERE, 0, 0, out); }
+rt_status rt_object_create_cube(rt_object **out) { return object_new(RT_SHAPE_CUBE, 0, 0, out); }
+rt_status rt_object_create_plane(rt_object **out) { return object_new(RT_SHAPE_PLANE, 0, 0, out); }
+rt_status rt_object_create_square(rt_object **out) { return object_new(RT_SHAPE_SQUARE, 0, 0, out); }
+rt_status rt_object_create_disk(rt_object **out) { return object_new(RT_SHAPE_DISK, 0, 0, out); }
+
+rt_status rt_object_create_tapered_cylinder(double s, unsigned flags, rt_object **out)
+{
+    if (!(s >= 0 && s <= 1) || (flags & ~(RT_CYL_OPEN_BASE | RT_CYL_OPEN_CAP)) != 0)
+        return RT_ERR_INVALID_ARGUMENT;
+    return object_new(RT_SHAPE_TAPERED_CYLINDER, s, flags, out);
+}
+
+rt_status rt_object_create_torus(double r, rt_object **out)
+{
+    if (!(r > 0 && r < 1))
+        return RT_ERR_INVALID_ARGUMENT;
+    return object_new(RT_SHAPE_TORUS, r, 0, out);
+}
+
+void rt_object_destroy(rt_object *obj)
+{
+    if (obj == NULL || obj->owned)
+        return;
+    rt__free(obj);
+}
+
+rt_shape_kind rt_object_shape(const rt_object *obj)
+{
+    return obj ? obj->kind : RT_SHAPE_SPHERE;
+}
+
+rt_status rt_object_set_transform(rt_object *obj, const rt_mat4 *ctm)
+{
+    rt_mat4 inv;
+    rt_status st;
+    if (obj == NULL || ctm == NULL)
+        return RT_ERR_INVALID_ARGUMENT;
+    if (obj->frozen)
+        return RT_ERR_SCENE_COMMITTED;
+    st = rt_mat4_inverse(ctm, &inv);
+    if (st != RT_OK)
+        return st;
+    obj->ctm = *ctm;
+    obj->inv = inv;
+    return RT_OK;
+}
+
+rt_status rt_object_get_transform(const rt_object *obj, rt_mat4 *out)
+{
+    if (obj == NULL || out == NULL)
+        return RT_ERR_INVALID_ARGUMENT;
+    *out = obj->ctm;
+    return RT_OK;
+}
+
+rt_status rt_object_get_inverse_transform(const rt_object *obj, rt_mat4 *out)
+{
+    if (obj == NULL || out == NULL)
+        return RT_ERR_INVALID_ARGUMENT;
+    *out = obj->inv;
+    return RT_OK;
+}
+
+rt_status rt_object_set_material(rt_object *obj, const rt_material *material)
+{
+    rt_status st;
+    if (obj == NULL || material == NULL)
+        return RT_ERR_INVALID_ARGUMENT;
+    if (obj->frozen)
+        return RT_ERR_SCENE_COMMITTED;
+    st = rt_material_validate(material);
+    if (st != RT_OK)
+        return st;
+    obj->material = *material;
+    return RT_OK;
+}
+
+rt_status rt_object_get_material(const rt_object *obj, rt_material *out)
+{
+    if (obj == NULL || out == NULL)
+        return RT_ERR_INVALID_ARGUMENT;
+    *out = obj->material;
+    return RT_OK;
+}
+
+/* The generic shape's own bounding box. */
+static rt_box generic_bounds(const rt_object *o)
+{
+    rt_box b;
+    double e = 1;
+    b.lo = rt_vec3_make(-1, -1, -1);
+    b.hi = rt_vec3_make(1, 1, 1);
+    switch (o->kind) {
+    case RT_SHAPE_TAPERED_CYLINDER:
+        b.lo.z = 0;
+        break;
+    case RT_SHAPE_PLANE:
+        b.lo = rt_vec3_make(-INFINITY, -INFINITY, 0);
+        b.hi = rt_vec3_make(INFINITY, INFINITY, 0);
+        break;
+    case RT_SHAPE_SQUARE:
+    case RT_SHAPE_DISK:
+        b.lo.z = b.hi.z = 0;
+        break;
+    case RT_SHAPE_TORUS:
+        e = 1 + o->param;
+        b.lo = rt_vec3_make(-e, -e, -o->param);
+        b.hi = rt_vec3_make(e, e, o->param);
+        break;
+    default:
+        break;
+    }
+    return b;
+}
+
+/* Arvo's method: the box's centre goes through M, its half-extents through
+ * |M|.  Infinite extents (planes) stay infinite on every axis they reach. */
+rt_status rt_object_bounds(const rt_object *obj, rt_box *out)
+{
+    rt_box g, w;
+    double c[3], e[3], lo[3], hi[3];
+    int i, j;
+    if (obj == NULL || out == NULL)
+        return RT_ERR_INVALID_ARGUMENT;
+    g = generic_bounds(obj);
+    lo[0] = g.lo.x; lo[1] = g.lo.y; lo[2] = g.lo.z;
+    hi[0] = g.hi.x; hi[1] = g.hi.y; hi[2] = g.hi.z;
+    for (i = 0; i < 3; i++) {
+        if (isinf(hi[i])) { c[i] = 0; e[i] = INFINITY; }
+        else { c[i] = 0.5 * (lo[i] + hi[i]); e[i] = 0.5 * (hi[i] - lo[i]); }
+    }
+    for (i = 0; i < 3; i++) {
+        double ci = obj->ctm.m[i][3], ei = 0;
+        for (j = 0; j < 3; j++) {
+            double a = obj->ctm.m[i][j];
+            if (a == 0)
+                continue;          /* 0 · ∞ contributes nothing */
+            ci += a * c[j];
+            ei += fabs(a) * e[j];
+        }
+        if (isinf(ei)) { lo[i] = -INFINITY; hi[i] = INFINITY; }
+        else { lo[i] = ci - ei; hi[i] = ci + ei; }
+    }
+    w.lo = rt_vec3_make(lo[0], lo[1], lo[2]);
+    w.hi = rt_vec3_make(hi[0], hi[1], hi[2]);
+    *out = w;
+    return RT_OK;
+}
+
+int rt__shape_hit(const rt_object *o, const rt_ray *g, rt_hitinfo hits[RT_MAX_SHAPE_HITS])
+{
+    switch (o->kind) {
+    case RT_SHAPE_SPHERE:
+        return rt_sphere_hit(g, hits);
+    case RT_SHAPE_TAPERED_CYLINDER:
+        return rt_tapered_cylinder_hit(o->param, o->flags, g, hits);
+    case RT_SHAPE_CUBE:
+        return rt_cube_hit(g, hits);
+    case RT_SHAPE_PLANE:
+        return rt_plane_hit(g, hits);
+    case RT_SHAPE_SQUARE:
+        return rt_square_hit(g, hits);
+    case RT_SHAPE_DISK:
+        return rt_disk_hit(g, hits);
+    default:
+        return 0;
+    }
+}
+
+void rt__hit_to_world(const rt_object *o, const rt_ray *world, rt_hitinfo *hit)
+{
+    hit->point = rt_ray_at(world, hit->t);
+    hit->normal = rt_vec3_normalize(rt_mat4_transform_transposed(&o->inv, hit->normal));
+    hit->object = o;
+}
+
+rt_status rt_object_hit(const rt_object *obj, const rt_ray *ray, rt_intersection *list)
+{
+    rt_hitinfo hits[RT_MAX_SHAPE_HITS];
+    rt_ray g;
+    int n, i;
+    rt_status st;
+    if (obj == NULL || ray == NULL || list == NULL)
+        return RT_ERR_INVALID_ARGUMENT;
+    list->count = 0;
+    g = rt__object_generic_ray(obj, ray);
+    n = rt__shape_hit(obj, &g, hits);
+    st = rt__intersection_reserve(list, (size_t)n);
+    if (st != RT_OK)
+        return st;
+    for (i = 0; i < n; i++) {
+        rt__hit_to_world(obj, ray, &hits[i]);
+        list->hits[i] = hits[i];
+    }
+    list->count = (size_t)n;
+    return RT_OK;
+}

@@ -1,0 +1,34 @@
+/* Internal view of rt_object, shared by the scene, shading and CSG code. */
+#ifndef RT_SCENE_OBJECT_H
+#define RT_SCENE_OBJECT_H
+#include "rt/object.h"
+#include "core/alloc.h"
+
+struct rt_object {
+    rt_shape_kind kind;
+    unsigned flags;        /* tapered cylinder: RT_CYL_OPEN_*               */
+    double param;          /* taper s, or torus minor radius r             */
+    int owned;             /* belongs to a scene                            */
+    int frozen;            /* its scene is committed                        */
+    rt_mat4 ctm;           /* M                                             */
+    rt_mat4 inv;           /* M⁻¹, cached by rt_object_set_transform        */
+    rt_material material;
+};
+
+/* The world ray in the object's generic coordinates (same t). */
+static inline rt_ray rt__object_generic_ray(const rt_object *o, const rt_ray *world)
+{
+    return rt_ray_make(rt_mat4_transform_point(&o->inv, world->start),
+                       rt_mat4_transform_dir(&o->inv, world->dir));
+}
+
+/* Hits of a generic ray with the object's generic shape (generic points and
+ * normals), t > 0, increasing; returns the count (<= RT_MAX_SHAPE_HITS). */
+RT_INTERNAL int rt__shape_hit(const rt_object *o, const rt_ray *generic,
+                              rt_hitinfo hits[RT_MAX_SHAPE_HITS]);
+
+/* Turns a generic hit into a world hit: point on the world ray at the same
+ * t, unit normal M⁻ᵀ m', object = o. */
+RT_INTERNAL void rt__hit_to_world(const rt_object *o, const rt_ray *world,
+                                  rt_hitinfo *hit);
+#endif

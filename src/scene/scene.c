@@ -1,0 +1,203 @@
+/* rt_scene: the object and light lists, commit, closest-hit and shadow queries. */
+#include <string.h>
+#include "scene/scene.h"
+
+rt_status rt_scene_create(rt_scene **out)
+{
+    rt_scene *s;
+    if (out == NULL)
+        return RT_ERR_INVALID_ARGUMENT;
+    s = rt__malloc(sizeof *s);
+    if (s == NULL)
+        return RT_ERR_OUT_OF_MEMORY;
+    memset(s, 0, sizeof *s);
+    s->objects = NULL;
+    s->lights = NULL;
+    *out = s;
+    return RT_OK;
+}
+
+void rt_scene_destroy(rt_scene *scene)
+{
+    size_t i;
+    if (scene == NULL)
+        return;
+    for (i = 0; i < scene->object_count; i++)
+        rt__free(scene->objects[i]);
+    rt__free(scene->objects);
+    rt__free(scene->lights);
+    rt__free(scene);
+}
+
+/* Grows *array (of `size`-byte items) to hold at least need items. */
+static rt_status grow(void **array, size_t *capacity, size_t need, size_t size)
+{
+    size_t cap = *capacity ? *capacity : 8;
+    void *p;
+    if (need <= *capacity)
+        return RT_OK;
+    while (cap < need) {
+        if (cap > ((size_t)-1) / 2)
+            return RT_ERR_OUT_OF_MEMORY;
+        cap *= 2;
+    }
+    p = rt__realloc_array(*array, cap, size);
+    if (p == NULL)
+        return RT_ERR_OUT_OF_MEMORY;
+    *array = p;
+    *capacity = cap;
+    return RT_OK;
+}
+
+rt_status rt_scene_add_object(rt_scene *scene, rt_object *obj)
+{
+    rt_status st;
+    void *objects;
+    if (scene == NULL || obj == NULL)
+        return RT_ERR_INVALID_ARGUMENT;
+    if (scene->committed)
+        return RT_ERR_SCENE_COMMITTED;
+    if (obj->owned)
+        return RT_ERR_ALREADY_OWNED;
+    objects = scene->objects;
+    st = grow(&objects, &scene->object_capacity, scene->object_count + 1,
+              sizeof *scene->objects);
+    scene->objects = objects;
+    if (st != RT_OK)
+        return st;
+    scene->objects[scene->object_count++] = obj;
+    obj->owned = 1;
+    return RT_OK;
+}
+
+static int color_valid(rt_color c, rt_status *st)
+{
+    if (!isfinite(c.r) || !isfinite(c.g) || !isfinite(c.b)) {
+        *st = RT_ERR_NOT_FINITE;
+        return 0;
+    }
+    if (c.r < 0 || c.g < 0 || c.b < 0) {
+        *st = RT_ERR_INVALID_ARGUMENT;
+        return 0;
+    }
+    return 1;
+}
+
+rt_status rt_scene_add_light(rt_scene *scene, const rt_light *light)
+{
+    rt_status st = RT_OK;
+    void *lights;
+    if (scene == NULL || light == NULL)
+        return RT_ERR_INVALID_ARGUMENT;
+    if (scene->committed)
+        return RT_ERR_SCENE_COMMITTED;
+    if (!rt_vec3_is_finite(light->position))
+        return RT_ERR_NOT_FINITE;
+    if (!color_valid(light->color, &st))
+        return st;
+    lights = scene->lights;
+    st = grow(&lights, &scene->light_capacity, scene->light_count + 1,
+              sizeof *scene->lights);
+    scene->lights = lights;
+    if (st != RT_OK)
+        return st;
+    scene->lights[scene->light_count++] = *light;
+    return RT_OK;
+}
+
+rt_status rt_scene_set_ambient(rt_scene *scene, rt_color ambient)
+{
+    rt_status st = RT_OK;
+    if (scene == NULL)
+        return RT_ERR_INVALID_ARGUMENT;
+    if (scene->committed)
+        return RT_ERR_SCENE_COMMITTED;
+    if (!color_valid(ambient, &st))
+        return st;
+    scene->ambient = ambient;
+    return RT_OK;
+}
+
+rt_status rt_scene_set_background(rt_scene *scene, rt_color background)
+{
+    rt_status st = RT_OK;
+    if (scene == NULL)
+        return RT_ERR_INVALID_ARGUMENT;
+    if (scene->committed)
+        return RT_ERR_SCENE_COMMITTED;
+    if (!color_valid(background, &st))
+        return st;
+    scene->background = background;
+    return RT_OK;
+}
+
+rt_status rt_scene_commit(rt_scene *scene)
+{
+    size_t i;
+    if (scene == NULL)
+        return RT_ERR_INVALID_ARGUMENT;
+    for (i = 0; i < scene->object_count; i++)
+        scene->objects[i]->frozen = 1;
+    scene->committed = 1;
+    return RT_OK;
+}
+
+size_t rt_scene_object_count(const rt_scene *scene) { return scene ? scene->object_count : 0; }
+size_t rt_scene_light_count(const rt_scene *scene) { return scene ? scene->light_count : 0; }
+
+int rt__scene_closest(const rt_scene *s, const rt_ray *ray, rt_hitinfo *hit)
+{
+    const rt_object *best = NULL;
+    rt_hitinfo best_hit;
+    size_t i;
+    best_hit.t = INFINITY;
+    for (i = 0; i < s->object_count; i++) {
+        const rt_object *o = s->objects[i];
+        rt_hitinfo hits[RT_MAX_SHAPE_HITS];
+        rt_ray g = rt__object_generic_ray(o, ray);
+        /* hits come sorted, so the first is this object's closest */
+        if (rt__shape_hit(o, &g, hits) > 0 && hits[0].t < best_hit.t) {
+            best_hit = hits[0];
+            best = o;
+        }
+    }
+    if (best == NULL)
+        return 0;
+    rt__hit_to_world(best, ray, &best_hit);
+    *hit = best_hit;
+    return 1;
+}
+
+int rt__scene_occluded(const rt_scene *s, const rt_ray *ray)
+{
+    size_t i;
+    for (i = 0; i < s->object_count; i++) {
+        const rt_object *o = s->objects[i];
+        rt_hitinfo hits[RT_MAX_SHAPE_HITS];
+        rt_ray g = rt__object_generic_ray(o, ray);
+        if (rt__shape_hit(o, &g, hits) > 0 && hits[0].t < 1)
+            return 1;
+    }
+    return 0;
+}
+
+rt_status rt_scene_closest_hit(const rt_scene *scene, const rt_ray *ray,
+                               rt_hitinfo *hit, int *found)
+{
+    if (scene == NULL || ray == NULL || hit == NULL || found == NULL)
+        return RT_ERR_INVALID_ARGUMENT;
+    if (!scene->committed)
+        return RT_ERR_SCENE_NOT_COMMITTED;
+    *found = rt__scene_closest(scene, ray, hit);
+    return RT_OK;
+}
+
+rt_status rt_scene_occluded(const rt_scene *scene, const rt_ray *ray, int *occluded)
+{
+    if (scene == NULL || ray == NULL || occluded == NULL)
+        return RT_ERR_INVALID_ARGUMENT;
+    if (!scene->committed)
+        return RT_ERR_SCENE_NOT_COMMITTED;
+    *occluded = rt__scene_occluded(scene, ray);
+    return RT_OK;
+}

@@ -1,0 +1,55 @@
+/* The generic unit sphere x² + y² + z² = 1. */
+#include "rt/shapes.h"
+
+/*
+ * The textbook solves a t² + 2b t + c = 0 with the discriminant b² − ac, which
+ * cancels catastrophically for far origins (b² ≈ ac) and for grazing rays.
+ * Here (Haines et al., Ray Tracing Gems ch. 7) the discriminant comes from the
+ * ray's perpendicular offset l from the centre: disc = a (1 − |l|²), with
+ * 1 − |l|² formed as (1 − |l|)(1 + |l|), which keeps full relative accuracy
+ * near tangency; the two roots are then c/q and q/a (no cancellation).
+ */
+int rt_sphere_hit(const rt_ray *ray, rt_hitinfo hits[RT_SPHERE_MAX_HITS])
+{
+    const rt_vec3 S = ray->start, c = ray->dir;
+    double a = rt_vec3_dot(c, c);
+    double b, k, disc, q, t0, t1, len_l, cc;
+    rt_vec3 l;
+    int n = 0;
+
+    if (!(a > 0) || !isfinite(a))
+        return 0;
+    b = -rt_vec3_dot(S, c);            /* the textbook's −b            */
+    k = b / a;                         /* time of closest approach     */
+    l = rt_vec3_add_scaled(S, c, k);   /* perpendicular offset         */
+    len_l = rt_vec3_length(l);
+    disc = a * ((1.0 - len_l) * (1.0 + len_l));
+    if (!(disc >= 0) || !isfinite(disc))
+        return 0;
+    cc = rt_vec3_dot(S, S) - 1.0;
+    q = b + (b >= 0 ? sqrt(disc) : -sqrt(disc));
+    if (q == 0) {                      /* S at the centre-tangent point: b = disc = 0 */
+        t0 = t1 = 0;
+    } else {
+        t0 = cc / q;
+        t1 = q / a;
+    }
+    if (t0 > t1) { double tmp = t0; t0 = t1; t1 = tmp; }
+    if (t0 > 0) {
+        hits[n].t = t0;
+        hits[n].is_entering = 1;
+        n++;
+    }
+    if (t1 > 0) {
+        hits[n].t = t1;
+        hits[n].is_entering = 0;
+        n++;
+    }
+    for (int i = 0; i < n; i++) {
+        hits[i].surface = 0;
+        hits[i].object = NULL;
+        hits[i].point = rt_ray_at(ray, hits[i].t);
+        hits[i].normal = hits[i].point;
+    }
+    return n;
+}

@@ -1,0 +1,25 @@
+# Every tests/test_*.c is one cmocka suite and one ctest test.  Suites link the
+# static library so they can also reach the internal (rt__) functions.
+find_path(CMOCKA_INCLUDE_DIR cmocka.h)
+find_library(CMOCKA_LIBRARY cmocka)
+if(NOT CMOCKA_INCLUDE_DIR OR NOT CMOCKA_LIBRARY)
+  message(FATAL_ERROR "cmocka not found: apt-get install libcmocka-dev (or configure with -DRT_BUILD_TESTS=OFF)")
+endif()
+
+file(GLOB RT_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.c)
+foreach(src ${RT_TEST_SOURCES})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_include_directories(${name} PRIVATE ${CMOCKA_INCLUDE_DIR}
+    ${PROJECT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(${name} PRIVATE rtrace_image_static rtrace_static ${CMOCKA_LIBRARY} m)
+  target_compile_definitions(${name} PRIVATE
+    RT_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+    RT_TEST_TMP_DIR="${CMAKE_CURRENT_BINARY_DIR}")
+  add_test(NAME ${name} COMMAND ${name})
+endforeach()
+
+# The README shows examples/minimal.c verbatim: keep the two in step.
+add_test(NAME readme_shows_minimal_verbatim COMMAND ${CMAKE_COMMAND}
+  -DREADME=${PROJECT_SOURCE_DIR}/README.md -DSOURCE=${PROJECT_SOURCE_DIR}/examples/minimal.c
+  -P ${CMAKE_CURRENT_SOURCE_DIR}/check_readme.cmake)

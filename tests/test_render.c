@@ -1,0 +1,173 @@
+/* rt_render: blocks, regions, argument checks. */
+#include <stdlib.h>
+#include "test_util.h"
+#include "rt/render.h"
+
+static rt_scene *one_sphere(void)
+{
+    rt_scene *s = NULL;
+    rt_object *o = NULL;
+    rt_light l = {{3, 4, 5}, {1, 1, 1}};
+    assert_int_equal(rt_scene_create(&s), RT_OK);
+    assert_int_equal(rt_object_create_sphere(&o), RT_OK);
+    assert_int_equal(rt_scene_add_object(s, o), RT_OK);
+    assert_int_equal(rt_scene_add_light(s, &l), RT_OK);
+    assert_int_equal(rt_scene_set_background(s, rt_color_make(0.2, 0.3, 0.4)), RT_OK);
+    assert_int_equal(rt_scene_commit(s), RT_OK);
+    return s;
+}
+
+static rt_camera cam_for(int w, int h)
+{
+    rt_camera cam;
+    assert_int_equal(rt_camera_look_at(&cam, rt_vec3_make(0, 0, 4), rt_vec3_make(0, 0, 0),
+                                       rt_vec3_make(0, 1, 0), 40, (double)w / h), RT_OK);
+    return cam;
+}
+
+static void render_fills_whole_blocks_with_one_colour(void **state)
+{
+    enum { W = 37, H = 23, B = 4 };
+    rt_scene *s = one_sphere();
+    rt_camera cam = cam_for(W, H);
+    rt_render_options o;
+    float *img = calloc(W * H * 3, sizeof *img);
+    int x, y, c, distinct = 0;
+    (void)state;
+    rt_render_options_init(&o, W, H);
+    o.block_size = B;
+    assert_int_equal(rt_render(s, &cam, &o, img), RT_OK);
+    for (y = 0; y < H; y++)
+        for (x = 0; x < W; x++)
+            for (c = 0; c < 3; c++) {
+                /* every pixel equals its block's top-left pixel */
+                int bx = x / B * B, by = y / B * B;
+                assert_true(img[(y * W + x) * 3 + c] == img[(by * W + bx) * 3 + c]);
+            }
+    for (y = B; y < H; y += B)
+        if (img[(y * W + W / 2) * 3] != img[((y - B) * W + W / 2) * 3])
+            distinct++;
+    assert_true(distinct > 0);     /* not a flat image */
+    free(img);
+    rt_scene_destroy(s);
+}
+
+static void render_block_one_samples_every_pixel_centre(void **state)
+{
+    enum { W = 16, H = 12 };
+    rt_scene *s = one_sphere();
+    rt_camera cam = cam_for(W, H);
+    rt_render_options o;
+    float img[W * H * 3];
+    int x, y;
+    (void)state;
+    rt_render_options_init(&o, W, H);
+    assert_int_equal(rt_render(s, &cam, &o, img), RT_OK);
+    for (y = 0; y < H; y++)
+        for (x = 0; x < W; x++) {
+            rt_ray r = rt_camera_pixel_ray(&cam, W, H, y, x);
+            rt_color c;
+            assert_int_equal(rt_shade(s, &r, &c), RT_OK);
+            assert_true(img[(y * W + x) * 3 + 1] == (float)c.g);
+        }
+    rt_scene_destroy(s);
+}
+
+static void render_regions_compose_to_the_whole_image(void **state)
+{
+    enum { W = 41, H = 29 };
+    rt_scene *s = one_sphere();
+    rt_camera cam = cam_for(W, H);
+    rt_render_options o;
+    float *whole = calloc(W * H * 3, sizeof *whole), *parts = calloc(W * H * 3, sizeof *parts);
+    int b, x;
+    (void)state;
+    for (b = 1; b <= 5; b += 2) {
+        rt_render_options_init(&o, W, H);
+        o.block_size = b;
+        assert_int_equal(rt_render(s, &cam, &o, whole), RT_OK);
+        /* four uneven tiles whose edges cut through blocks */
+        for (x = 0; x < 4; x++) {
+            static const int xs[] = {0, 7, 20, 33, 41}, ys[] = {0, 11, 29};
+            int yb;
+            for (yb = 0; yb < 2; yb++) {
+                o.x0 = xs[x]; o.x1 = xs[x + 1];
+                o.y0 = ys[yb]; o.y1 = ys[yb + 1];
+                assert_int_equal(rt_render(s, &cam, &o, parts), RT_OK);
+            }
+        }
+        assert_true(memcmp(whole, parts, sizeof(float) * W * H * 3) == 0);
+    }
+    free(whole);
+    free(parts);
+    rt_scene_destroy(s);
+}
+
+static void render_region_leaves_other_pixels_untouched(void **state)
+{
+    enum { W = 10, H = 10 };
+    rt_scene *s = one_sphere();
+    rt_camera cam = cam_for(W, H);
+    rt_render_options o;
+    float img[W * H * 3];
+    int i;
+    (void)state;
+    for (i = 0; i < W * H * 3; i++)
+        img[i] = -1;
+    rt_render_options_init(&o, W, H);
+    o.x0 = 2; o.x1 = 5; o.y0 = 3; o.y1 = 4;
+    assert_int_equal(rt_render(s, &cam, &o, img), RT_OK);
+    for (i = 0; i < W * H; i++) {
+        int x = i % W, y = i / W, inside = x >= 2 && x < 5 && y == 3;
+        assert_true((img[3 * i] == -1) == !inside);
+    }
+    rt_scene_destroy(s);
+}
+
+static void render_bad_arguments_are_refused_and_buffer_untouched(void **state)
+{
+    enum { W = 8, H = 8 };
+    rt_scene *s = one_sphere(), *raw = NULL;
+    rt_camera cam = cam_for(W, H);
+    rt_render_options o;
+    float img[W * H * 3];
+    int i;
+    (void)state;
+    for (i = 0; i < W * H * 3; i++)
+        img[i] = -1;
+    rt_render_options_init(&o, W, H);
+    o.block_size = 0;
+    assert_int_equal(rt_render(s, &cam, &o, img), RT_ERR_INVALID_ARGUMENT);
+    o.block_size = 9;
+    assert_int_equal(rt_render(s, &cam, &o, img), RT_ERR_INVALID_ARGUMENT);
+    rt_render_options_init(&o, W, H);
+    o.x1 = 9;
+    assert_int_equal(rt_render(s, &cam, &o, img), RT_ERR_INVALID_ARGUMENT);
+    rt_render_options_init(&o, W, H);
+    o.y0 = o.y1 = 3;
+    assert_int_equal(rt_render(s, &cam, &o, img), RT_ERR_INVALID_ARGUMENT);
+    rt_render_options_init(&o, 0, H);
+    assert_int_equal(rt_render(s, &cam, &o, img), RT_ERR_INVALID_ARGUMENT);
+    rt_render_options_init(&o, 1 << 15, 1 << 14);
+    assert_int_equal(rt_render(s, &cam, &o, img), RT_ERR_IMAGE_TOO_LARGE);
+    rt_render_options_init(&o, W, H);
+    assert_int_equal(rt_render(s, &cam, &o, NULL), RT_ERR_INVALID_ARGUMENT);
+    assert_int_equal(rt_scene_create(&raw), RT_OK);
+    assert_int_equal(rt_render(raw, &cam, &o, img), RT_ERR_SCENE_NOT_COMMITTED);
+    for (i = 0; i < W * H * 3; i++)
+        assert_true(img[i] == -1);
+    rt_scene_destroy(raw);
+    rt_scene_destroy(s);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(render_fills_whole_blocks_with_one_colour),
+        cmocka_unit_test(render_block_one_samples_every_pixel_centre),
+        cmocka_unit_test(render_regions_compose_to_the_whole_image),
+        cmocka_unit_test(render_region_leaves_other_pixels_untouched),
+        cmocka_unit_test(render_bad_arguments_are_refused_and_buffer_untouched),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}

@@ -1,0 +1,150 @@
+/* Scenes: ownership, commit rules, closest hit and shadow feelers. */
+#include "test_util.h"
+#include "rt/scene.h"
+
+static rt_object *sphere_at(double x, double y, double z, double radius)
+{
+    rt_object *o = NULL;
+    rt_mat4 t = rt_mat4_translate(rt_vec3_make(x, y, z));
+    rt_mat4 s = rt_mat4_scale(rt_vec3_make(radius, radius, radius));
+    rt_mat4 m = rt_mat4_mul(&t, &s);
+    assert_int_equal(rt_object_create_sphere(&o), RT_OK);
+    assert_int_equal(rt_object_set_transform(o, &m), RT_OK);
+    return o;
+}
+
+static rt_scene *scene_of_two_spheres(void)
+{
+    rt_scene *s = NULL;
+    assert_int_equal(rt_scene_create(&s), RT_OK);
+    assert_int_equal(rt_scene_add_object(s, sphere_at(0, 0, 0, 1)), RT_OK);
+    assert_int_equal(rt_scene_add_object(s, sphere_at(0, 0, -5, 1)), RT_OK);
+    assert_int_equal(rt_scene_commit(s), RT_OK);
+    return s;
+}
+
+static void scene_closest_hit_picks_the_nearest_object(void **state)
+{
+    rt_scene *s = scene_of_two_spheres();
+    rt_hitinfo h;
+    int found = -1;
+    rt_ray r = rt_ray_make(rt_vec3_make(0, 0, 10), rt_vec3_make(0, 0, -1));
+    (void)state;
+    assert_int_equal(rt_scene_closest_hit(s, &r, &h, &found), RT_OK);
+    assert_int_equal(found, 1);
+    assert_ulps(h.t, 9.0, 0);
+    assert_vec_near(h.normal, 0, 0, 1, 0);
+    /* from between the spheres looking back: the far one */
+    r = rt_ray_make(rt_vec3_make(0, 0, -2.5), rt_vec3_make(0, 0, -1));
+    assert_int_equal(rt_scene_closest_hit(s, &r, &h, &found), RT_OK);
+    assert_int_equal(found, 1);
+    assert_ulps(h.t, 1.5, 0);
+    r = rt_ray_make(rt_vec3_make(0, 3, 10), rt_vec3_make(0, 0, -1));
+    assert_int_equal(rt_scene_closest_hit(s, &r, &h, &found), RT_OK);
+    assert_int_equal(found, 0);
+    rt_scene_destroy(s);
+}
+
+static void scene_shadow_feeler_blocked_by_object_between(void **state)
+{
+    rt_scene *s = scene_of_two_spheres();
+    int occ = -1;
+    /* from z = 3 to a light at z = -10: both spheres in between */
+    rt_ray r = rt_ray_make(rt_vec3_make(0, 0, 3), rt_vec3_make(0, 0, -13));
+    (void)state;
+    assert_int_equal(rt_scene_occluded(s, &r, &occ), RT_OK);
+    assert_int_equal(occ, 1);
+    rt_scene_destroy(s);
+}
+
+static void scene_shadow_feeler_not_blocked_when_path_is_clear(void **state)
+{
+    rt_scene *s = scene_of_two_spheres();
+    int occ = -1;
+    rt_ray r = rt_ray_make(rt_vec3_make(0, 2, 3), rt_vec3_make(0, 0, -13));
+    (void)state;
+    assert_int_equal(rt_scene_occluded(s, &r, &occ), RT_OK);
+    assert_int_equal(occ, 0);
+    rt_scene_destroy(s);
+}
+
+static void scene_blocker_beyond_the_light_does_not_shadow(void **state)
+{
+    rt_scene *s = scene_of_two_spheres();
+    int occ = -1;
+    /* light at z = 2 (t = 1), the spheres are behind it */
+    rt_ray r = rt_ray_make(rt_vec3_make(0, 0, 3), rt_vec3_make(0, 0, -1));
+    (void)state;
+    assert_int_equal(rt_scene_occluded(s, &r, &occ), RT_OK);
+    assert_int_equal(occ, 0);
+    rt_scene_destroy(s);
+}
+
+static void scene_must_be_committed_before_tracing(void **state)
+{
+    rt_scene *s = NULL;
+    rt_hitinfo h;
+    int found, occ;
+    rt_ray r = rt_ray_make(rt_vec3_make(0, 0, 10), rt_vec3_make(0, 0, -1));
+    (void)state;
+    assert_int_equal(rt_scene_create(&s), RT_OK);
+    assert_int_equal(rt_scene_closest_hit(s, &r, &h, &found), RT_ERR_SCENE_NOT_COMMITTED);
+    assert_int_equal(rt_scene_occluded(s, &r, &occ), RT_ERR_SCENE_NOT_COMMITTED);
+    rt_scene_destroy(s);
+}
+
+static void scene_committed_scene_and_objects_are_frozen(void **state)
+{
+    rt_scene *s = NULL;
+    rt_object *o = sphere_at(0, 0, 0, 1), *extra = sphere_at(1, 1, 1, 1);
+    rt_light l = {{0, 5, 0}, {1, 1, 1}};
+    rt_mat4 m = rt_mat4_identity();
+    rt_material mat;
+    (void)state;
+    rt_material_init(&mat);
+    assert_int_equal(rt_scene_create(&s), RT_OK);
+    assert_int_equal(rt_scene_add_object(s, o), RT_OK);
+    assert_int_equal(rt_scene_add_object(s, o), RT_ERR_ALREADY_OWNED);
+    assert_int_equal(rt_scene_commit(s), RT_OK);
+    assert_int_equal(rt_scene_commit(s), RT_OK);
+    assert_int_equal(rt_scene_add_object(s, extra), RT_ERR_SCENE_COMMITTED);
+    assert_int_equal(rt_scene_add_light(s, &l), RT_ERR_SCENE_COMMITTED);
+    assert_int_equal(rt_scene_set_ambient(s, rt_color_make(1, 1, 1)), RT_ERR_SCENE_COMMITTED);
+    assert_int_equal(rt_object_set_transform(o, &m), RT_ERR_SCENE_COMMITTED);
+    assert_int_equal(rt_object_set_material(o, &mat), RT_ERR_SCENE_COMMITTED);
+    assert_int_equal(rt_scene_object_count(s), 1);
+    rt_object_destroy(o);        /* owned by the scene: a no-op */
+    rt_object_destroy(extra);
+    rt_scene_destroy(s);
+}
+
+static void scene_bad_lights_and_colours_are_refused(void **state)
+{
+    rt_scene *s = NULL;
+    rt_light l = {{0, NAN, 0}, {1, 1, 1}};
+    (void)state;
+    assert_int_equal(rt_scene_create(&s), RT_OK);
+    assert_int_equal(rt_scene_add_light(s, &l), RT_ERR_NOT_FINITE);
+    l.position.y = 1;
+    l.color.b = -1;
+    assert_int_equal(rt_scene_add_light(s, &l), RT_ERR_INVALID_ARGUMENT);
+    assert_int_equal(rt_scene_light_count(s), 0);
+    assert_int_equal(rt_scene_set_background(s, rt_color_make(INFINITY, 0, 0)), RT_ERR_NOT_FINITE);
+    assert_int_equal(rt_scene_add_light(NULL, &l), RT_ERR_INVALID_ARGUMENT);
+    assert_int_equal(rt_scene_create(NULL), RT_ERR_INVALID_ARGUMENT);
+    rt_scene_destroy(s);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(scene_closest_hit_picks_the_nearest_object),
+        cmocka_unit_test(scene_shadow_feeler_blocked_by_object_between),
+        cmocka_unit_test(scene_shadow_feeler_not_blocked_when_path_is_clear),
+        cmocka_unit_test(scene_blocker_beyond_the_light_does_not_shadow),
+        cmocka_unit_test(scene_must_be_committed_before_tracing),
+        cmocka_unit_test(scene_committed_scene_and_objects_are_frozen),
+        cmocka_unit_test(scene_bad_lights_and_colours_are_refused),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}

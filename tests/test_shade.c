@@ -1,0 +1,159 @@
+/* rt_shade: ambient, Lambert, Blinn–Phong and shadows, against hand values. */
+#include "test_util.h"
+#include "rt/shade.h"
+
+static rt_material test_material(void)
+{
+    rt_material m;
+    rt_material_init(&m);
+    m.emissive = rt_color_make(0.01, 0.02, 0.03);
+    m.ambient = rt_color_make(0.1, 0.2, 0.3);
+    m.diffuse = rt_color_make(0.5, 0.6, 0.7);
+    m.specular = rt_color_make(0.4, 0.4, 0.4);
+    m.shininess = 10;
+    return m;
+}
+
+/* unit sphere at the origin, light at (0, 3, 5), ambient (1, 0.5, 0.25) */
+static rt_scene *lit_sphere(int with_blocker)
+{
+    rt_scene *s = NULL;
+    rt_object *o = NULL;
+    rt_material m = test_material();
+    rt_light l = {{0, 3, 5}, {0.9, 0.8, 0.7}};
+    assert_int_equal(rt_scene_create(&s), RT_OK);
+    assert_int_equal(rt_object_create_sphere(&o), RT_OK);
+    assert_int_equal(rt_object_set_material(o, &m), RT_OK);
+    assert_int_equal(rt_scene_add_object(s, o), RT_OK);
+    if (with_blocker) {
+        /* a small sphere on the segment from (0,0,1) to the light */
+        rt_mat4 t = rt_mat4_translate(rt_vec3_make(0, 1.5, 3));
+        rt_mat4 sc = rt_mat4_scale(rt_vec3_make(0.2, 0.2, 0.2));
+        rt_mat4 tm = rt_mat4_mul(&t, &sc);
+        assert_int_equal(rt_object_create_sphere(&o), RT_OK);
+        assert_int_equal(rt_object_set_transform(o, &tm), RT_OK);
+        assert_int_equal(rt_scene_add_object(s, o), RT_OK);
+    }
+    assert_int_equal(rt_scene_add_light(s, &l), RT_OK);
+    assert_int_equal(rt_scene_set_ambient(s, rt_color_make(1, 0.5, 0.25)), RT_OK);
+    assert_int_equal(rt_scene_set_background(s, rt_color_make(0.3, 0.2, 0.1)), RT_OK);
+    assert_int_equal(rt_scene_commit(s), RT_OK);
+    return s;
+}
+
+static void shade_matches_hand_computation(void **state)
+{
+    /* Hit (0,0,1), m = v = (0,0,1), s = (0,3,4)/5, m·s = 0.8,
+     * h = s + v ∝ (0, 0.6, 1.8), (m·h)² = 3.24/3.6 = 0.9, (m·h)^10 = 0.9^5.
+     * r = 0.01 + 0.1·1    + 0.9·(0.5·0.8 + 0.4·0.59049)
+     * g = 0.02 + 0.2·0.5  + 0.8·(0.6·0.8 + 0.4·0.59049)
+     * b = 0.03 + 0.3·0.25 + 0.7·(0.7·0.8 + 0.4·0.59049) */
+    rt_scene *s = lit_sphere(0);
+    rt_ray r = rt_ray_make(rt_vec3_make(0, 0, 5), rt_vec3_make(0, 0, -1));
+    rt_color c;
+    (void)state;
+    assert_int_equal(rt_shade(s, &r, &c), RT_OK);
+    assert_near(c.r, 0.01 + 0.1 + 0.9 * (0.4 + 0.4 * 0.59049), 1e-14);
+    assert_near(c.g, 0.02 + 0.1 + 0.8 * (0.48 + 0.4 * 0.59049), 1e-14);
+    assert_near(c.b, 0.03 + 0.075 + 0.7 * (0.56 + 0.4 * 0.59049), 1e-14);
+    rt_scene_destroy(s);
+}
+
+static void shade_point_in_shadow_gets_emissive_and_ambient_only(void **state)
+{
+    rt_scene *s = lit_sphere(1);
+    rt_ray r = rt_ray_make(rt_vec3_make(0, 0, 5), rt_vec3_make(0, 0, -1));
+    rt_color c;
+    (void)state;
+    assert_int_equal(rt_shade(s, &r, &c), RT_OK);
+    assert_near(c.r, 0.11, 1e-15);
+    assert_near(c.g, 0.12, 1e-15);
+    assert_near(c.b, 0.105, 1e-15);
+    rt_scene_destroy(s);
+}
+
+static void shade_light_behind_surface_gives_no_diffuse_or_specular(void **state)
+{
+    /* the bottom of the sphere, (0,-1,0), faces away from the light */
+    rt_scene *s = lit_sphere(0);
+    rt_ray r = rt_ray_make(rt_vec3_make(0, -5, 0), rt_vec3_make(0, 1, 0));
+    rt_color c;
+    (void)state;
+    assert_int_equal(rt_shade(s, &r, &c), RT_OK);
+    assert_near(c.r, 0.11, 1e-15);
+    assert_near(c.b, 0.105, 1e-15);
+    rt_scene_destroy(s);
+}
+
+static void shade_miss_gives_background(void **state)
+{
+    rt_scene *s = lit_sphere(0);
+    rt_ray r = rt_ray_make(rt_vec3_make(0, 5, 5), rt_vec3_make(0, 0, -1));
+    rt_color c;
+    (void)state;
+    assert_int_equal(rt_shade(s, &r, &c), RT_OK);
+    assert_true(c.r == 0.3 && c.g == 0.2 && c.b == 0.1);
+    r.dir = rt_vec3_make(NAN, 0, 0);
+    assert_int_equal(rt_shade(s, &r, &c), RT_OK);
+    assert_true(c.r == 0.3);
+    rt_scene_destroy(s);
+}
+
+static void shade_refuses_uncommitted_scene_and_null(void **state)
+{
+    rt_scene *s = NULL;
+    rt_ray r = rt_ray_make(rt_vec3_make(0, 0, 5), rt_vec3_make(0, 0, -1));
+    rt_color c = {7, 7, 7};
+    (void)state;
+    assert_int_equal(rt_scene_create(&s), RT_OK);
+    assert_int_equal(rt_shade(s, &r, &c), RT_ERR_SCENE_NOT_COMMITTED);
+    assert_true(c.r == 7);
+    assert_int_equal(rt_shade(s, NULL, &c), RT_ERR_INVALID_ARGUMENT);
+    assert_int_equal(rt_shade(NULL, &r, &c), RT_ERR_INVALID_ARGUMENT);
+    rt_scene_destroy(s);
+}
+
+static void shade_no_shadow_acne_on_a_lit_sphere(void **state)
+{
+    /* every point the light sees directly must get its diffuse term: a
+     * feeler that re-hits its own surface would darken it (acne) */
+    rt_scene *s = lit_sphere(0);
+    int i, j, lit = 0;
+    (void)state;
+    for (i = 0; i < 60; i++)
+        for (j = 0; j < 60; j++) {
+            rt_ray r = rt_ray_make(rt_vec3_make(0, 3, 5),
+                                   rt_vec3_make((i - 30) / 100.0, (j - 30) / 100.0 - 0.6, -0.8));
+            rt_hitinfo h;
+            int found;
+            rt_color c;
+            assert_int_equal(rt_scene_closest_hit(s, &r, &h, &found), RT_OK);
+            if (!found)
+                continue;
+            assert_int_equal(rt_shade(s, &r, &c), RT_OK);
+            /* the eye is at the light: every visible point is lit, so it
+             * gets at least its diffuse term 0.9 · 0.5 · (m·s) */
+            {
+                rt_vec3 sdir = rt_vec3_normalize(rt_vec3_sub(rt_vec3_make(0, 3, 5), h.point));
+                double lambert = rt_vec3_dot(h.normal, sdir);
+                assert_true(lambert > 0);
+                assert_true(c.r >= 0.11 + 0.45 * lambert - 1e-12);
+            }
+            lit++;
+        }
+    assert_true(lit > 300);
+    rt_scene_destroy(s);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(shade_matches_hand_computation),
+        cmocka_unit_test(shade_point_in_shadow_gets_emissive_and_ambient_only),
+        cmocka_unit_test(shade_light_behind_surface_gives_no_diffuse_or_specular),
+        cmocka_unit_test(shade_miss_gives_background),
+        cmocka_unit_test(shade_refuses_uncommitted_scene_and_null),
+        cmocka_unit_test(shade_no_shadow_acne_on_a_lit_sphere),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}

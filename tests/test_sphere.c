@@ -1,0 +1,185 @@
+/* The generic unit sphere's hit routine. */
+#include "test_util.h"
+#include "rt/shapes.h"
+
+static rt_ray ray(double sx, double sy, double sz, double cx, double cy, double cz)
+{
+    return rt_ray_make(rt_vec3_make(sx, sy, sz), rt_vec3_make(cx, cy, cz));
+}
+
+static void sphere_ray_through_centre_hits_twice(void **state)
+{
+    rt_hitinfo h[2];
+    rt_ray r = ray(0, 0, 5, 0, 0, -1);
+    (void)state;
+    assert_int_equal(rt_sphere_hit(&r, h), 2);
+    assert_ulps(h[0].t, 4.0, 0);
+    assert_ulps(h[1].t, 6.0, 0);
+    assert_true(h[0].is_entering);
+    assert_false(h[1].is_entering);
+    assert_int_equal(h[0].surface, 0);
+    assert_null(h[0].object);
+    assert_vec_near(h[0].point, 0, 0, 1, 0);
+    assert_vec_near(h[0].normal, 0, 0, 1, 0);
+    assert_vec_near(h[1].normal, 0, 0, -1, 0);
+}
+
+static void sphere_non_unit_direction_keeps_time_meaning(void **state)
+{
+    /* |c| = 1e-8: the hits are 1e8 times later, same points */
+    rt_hitinfo h[2];
+    rt_ray r = ray(0, 0, 5, 0, 0, -1e-8);
+    (void)state;
+    assert_int_equal(rt_sphere_hit(&r, h), 2);
+    assert_ulps(h[0].t, 4e8, 2);
+    assert_ulps(h[1].t, 6e8, 2);
+    assert_vec_near(h[0].point, 0, 0, 1, 1e-15);
+    r = ray(0, 0, 5, 0, 0, -1e8);
+    assert_int_equal(rt_sphere_hit(&r, h), 2);
+    assert_ulps(h[0].t, 4e-8, 2);
+    assert_ulps(h[1].t, 6e-8, 2);
+}
+
+static void sphere_off_centre_ray_matches_closed_form(void **state)
+{
+    /* ray at height y = 0.6 along -z from z = 3: hits at z = ±0.8 */
+    rt_hitinfo h[2];
+    rt_ray r = ray(0, 0.6, 3, 0, 0, -2);
+    (void)state;
+    assert_int_equal(rt_sphere_hit(&r, h), 2);
+    assert_ulps(h[0].t, 1.1, 2);
+    assert_ulps(h[1].t, 1.9, 2);
+    assert_vec_near(h[0].normal, 0, 0.6, 0.8, 1e-15);
+}
+
+static void sphere_miss_gives_no_hits(void **state)
+{
+    rt_hitinfo h[2];
+    rt_ray r = ray(0, 1.0000001, 5, 0, 0, -1);
+    (void)state;
+    assert_int_equal(rt_sphere_hit(&r, h), 0);
+}
+
+static void sphere_near_miss_and_near_hit_by_a_hair(void **state)
+{
+    /* impact parameter 1 ± 2^-40: exactly representable, unambiguous */
+    rt_hitinfo h[2];
+    double b = 1 - 0x1p-40;
+    rt_ray r = ray(-1e3, b, 0, 1, 0, 0);
+    (void)state;
+    assert_int_equal(rt_sphere_hit(&r, h), 2);
+    /* half chord sqrt(1 - b²) = sqrt(2^-39 - 2^-80); t = 1000 ∓ that */
+    assert_ulps(h[0].t, 1e3 - sqrt(0x1p-39 - 0x1p-80), 2);
+    assert_ulps(h[1].t, 1e3 + sqrt(0x1p-39 - 0x1p-80), 2);
+    r = ray(-1e3, 1 + 0x1p-40, 0, 1, 0, 0);
+    assert_int_equal(rt_sphere_hit(&r, h), 0);
+}
+
+static void sphere_exact_tangent_touches_at_one_time(void **state)
+{
+    rt_hitinfo h[2];
+    rt_ray r = ray(-5, 1, 0, 1, 0, 0);
+    int n;
+    (void)state;
+    n = rt_sphere_hit(&r, h);
+    /* a touch may be reported (as an entering/exiting pair at one time) or not */
+    assert_true(n == 0 || n == 2);
+    if (n == 2) {
+        assert_ulps(h[0].t, 5.0, 0);
+        assert_ulps(h[1].t, 5.0, 0);
+    }
+}
+
+static void sphere_ray_from_inside_exits_once(void **state)
+{
+    rt_hitinfo h[2];
+    rt_ray r = ray(0, 0, 0.5, 0, 0, 1);
+    (void)state;
+    assert_int_equal(rt_sphere_hit(&r, h), 1);
+    assert_ulps(h[0].t, 0.5, 0);
+    assert_false(h[0].is_entering);
+}
+
+static void sphere_behind_the_ray_is_not_hit(void **state)
+{
+    rt_hitinfo h[2];
+    rt_ray r = ray(0, 0, 5, 0, 0, 1);
+    (void)state;
+    assert_int_equal(rt_sphere_hit(&r, h), 0);
+}
+
+static void sphere_far_origin_is_accurate(void **state)
+{
+    rt_hitinfo h[2];
+    rt_ray r = ray(0, 0, 1e8, 0, 0, -1);
+    (void)state;
+    assert_int_equal(rt_sphere_hit(&r, h), 2);
+    assert_ulps(h[0].t, 1e8 - 1, 1);
+    assert_ulps(h[1].t, 1e8 + 1, 1);
+    r = ray(0.6, 0, 1e8, 0, 0, -1);
+    assert_int_equal(rt_sphere_hit(&r, h), 2);
+    assert_ulps(h[0].t, 1e8 - 0.8, 1);
+}
+
+static void sphere_degenerate_rays_give_no_hits(void **state)
+{
+    rt_hitinfo h[2];
+    rt_ray r = ray(0, 0, 5, 0, 0, 0);
+    (void)state;
+    assert_int_equal(rt_sphere_hit(&r, h), 0);
+    r = ray(NAN, 0, 5, 0, 0, -1);
+    assert_int_equal(rt_sphere_hit(&r, h), 0);
+    r = ray(0, 0, 5, 0, NAN, -1);
+    assert_int_equal(rt_sphere_hit(&r, h), 0);
+    r = ray(INFINITY, 0, 5, 0, 0, -1);
+    assert_int_equal(rt_sphere_hit(&r, h), 0);
+    r = ray(0, 0, 5, 0, 0, -INFINITY);
+    assert_int_equal(rt_sphere_hit(&r, h), 0);
+}
+
+static void sphere_random_hits_lie_on_the_surface(void **state)
+{
+    /* seeded property test: every hit point is on the unit sphere */
+    uint64_t s = 12345;
+    int i, hits = 0;
+    (void)state;
+    for (i = 0; i < 20000; i++) {
+        double v[6];
+        int k, n;
+        rt_hitinfo h[2];
+        rt_ray r;
+        for (k = 0; k < 6; k++) {
+            s = s * 6364136223846793005ULL + 1442695040888963407ULL;
+            v[k] = ((double)(s >> 11) / 9007199254740992.0) * 6 - 3;
+        }
+        r = ray(v[0], v[1], v[2], v[3], v[4], v[5]);
+        n = rt_sphere_hit(&r, h);
+        for (k = 0; k < n; k++) {
+            double len = rt_vec3_length(h[k].point);
+            assert_near(len, 1.0, 1e-14 * (1 + rt_vec3_length(r.start)));
+            if (k > 0)
+                assert_true(h[k].t >= h[k - 1].t);
+            assert_true(h[k].t > 0);
+        }
+        hits += n;
+    }
+    assert_true(hits > 1000);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(sphere_ray_through_centre_hits_twice),
+        cmocka_unit_test(sphere_non_unit_direction_keeps_time_meaning),
+        cmocka_unit_test(sphere_off_centre_ray_matches_closed_form),
+        cmocka_unit_test(sphere_miss_gives_no_hits),
+        cmocka_unit_test(sphere_near_miss_and_near_hit_by_a_hair),
+        cmocka_unit_test(sphere_exact_tangent_touches_at_one_time),
+        cmocka_unit_test(sphere_ray_from_inside_exits_once),
+        cmocka_unit_test(sphere_behind_the_ray_is_not_hit),
+        cmocka_unit_test(sphere_far_origin_is_accurate),
+        cmocka_unit_test(sphere_degenerate_rays_give_no_hits),
+        cmocka_unit_test(sphere_random_hits_lie_on_the_surface),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
