@@ -104,10 +104,30 @@ if(PNG_FOUND)
   target_link_libraries(rtrace_image_static PUBLIC $<BUILD_INTERFACE:PNG::PNG> $<INSTALL_INTERFACE:png>)
 endif()
 
-# ---- install: headers, both libraries, CMake package, pkg-config ------------
+set(RT_INSTALL_TARGETS rtrace rtrace_static rtrace_image rtrace_image_static)
+
+# ---- scene files: the POV-Ray SDL subset, outside the core (file I/O) -------
+file(GLOB RT_SDL_SOURCES CONFIGURE_DEPENDS src/sdl/*.c)
+if(RT_SDL_SOURCES)
+  rt_add_library(rtrace_sdl SOURCES ${RT_SDL_SOURCES})
+  target_link_libraries(rtrace_sdl PUBLIC rtrace)
+  target_link_libraries(rtrace_sdl_static PUBLIC rtrace_static)
+  list(APPEND RT_INSTALL_TARGETS rtrace_sdl rtrace_sdl_static)
+  set(RT_HAVE_SDL 1)
+endif()
+
+# ---- the rt-render command ---------------------------------------------------
+file(GLOB RT_RENDER_SOURCES CONFIGURE_DEPENDS tools/rt-render/*.c)
+if(RT_HAVE_SDL AND RT_RENDER_SOURCES)
+  add_executable(rt-render ${RT_RENDER_SOURCES})
+  target_link_libraries(rt-render PRIVATE rtrace_sdl rtrace_image rtrace)
+  list(APPEND RT_INSTALL_TARGETS rt-render)
+endif()
+
+# ---- install: headers, the libraries, CMake package, pkg-config --------------
 install(DIRECTORY include/rt DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.h")
 install(FILES ${RT_GENERATED_INCLUDE}/rt/version.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/rt)
-install(TARGETS rtrace rtrace_static rtrace_image rtrace_image_static EXPORT rtraceTargets
+install(TARGETS ${RT_INSTALL_TARGETS} EXPORT rtraceTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}

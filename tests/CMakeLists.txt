@@ -12,6 +12,9 @@ foreach(src ${RT_TEST_SOURCES})
   add_executable(${name} ${src})
   target_include_directories(${name} PRIVATE ${CMOCKA_INCLUDE_DIR}
     ${PROJECT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR})
+  if(TARGET rtrace_sdl_static)
+    target_link_libraries(${name} PRIVATE rtrace_sdl_static)
+  endif()
   target_link_libraries(${name} PRIVATE rtrace_image_static rtrace_static ${CMOCKA_LIBRARY} m)
   target_compile_definitions(${name} PRIVATE
     RT_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"

@@ -23,7 +23,10 @@ extern "C" {
 
 typedef struct rt_camera {
     rt_vec3 eye;
-    rt_vec3 u, v, n;       /* orthonormal, right-handed: u × v = n         */
+    rt_vec3 u, v, n;       /* orthonormal.  rt_camera_look_at makes them
+                              right-handed (u × v = n); a left-handed frame
+                              (POV-Ray's) may be set directly: the ray
+                              formula above works for either             */
     double view_angle;     /* vertical field of view, degrees, in (0, 180) */
     double aspect;         /* width / height of the image plane, > 0        */
 } rt_camera;

@@ -43,7 +43,7 @@ typedef enum rt_status {
     RT_ERR_NOT_FINITE,        /* a NaN or infinity in a vector or matrix      */
     RT_ERR_SINGULAR_MATRIX,   /* a transform that cannot be inverted          */
     RT_ERR_OUT_OF_MEMORY,     /* an allocation failed                         */
-    RT_ERR_IMAGE_TOO_LARGE,   /* width x height x 3 exceeds RT_MAX_PIXELS     */
+    RT_ERR_IMAGE_TOO_LARGE,   /* width x height exceeds RT_MAX_PIXELS         */
     RT_ERR_SCENE_COMMITTED,   /* tried to change a committed scene/object     */
     RT_ERR_SCENE_NOT_COMMITTED, /* tried to trace a scene before commit       */
     RT_ERR_ALREADY_OWNED,     /* object already belongs to a scene            */

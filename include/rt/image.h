@@ -43,12 +43,6 @@ typedef enum rt_transfer {
     RT_TRANSFER_LINEAR     /* bytes are round(255 * clamp(v))               */
 } rt_transfer;
 
-typedef enum rt_image_format {
-    RT_IMAGE_PPM = 0,
-    RT_IMAGE_PNG,
-    RT_IMAGE_PFM
-} rt_image_format;
-
 /* Converts one linear component to an 8-bit value as described above.
  * A `transfer` that is neither enumerator is treated as RT_TRANSFER_SRGB. */
 RT_API unsigned char rt_image_to_byte(float v, rt_transfer transfer);

@@ -66,6 +66,11 @@ RT_API rt_status rt_object_get_inverse_transform(const rt_object *obj, rt_mat4 *
 RT_API rt_status rt_object_set_material(rt_object *obj, const rt_material *material);
 RT_API rt_status rt_object_get_material(const rt_object *obj, rt_material *out);
 
+/* Whether the object blocks shadow feelers (default 1).  An object that
+ * casts no shadow is still seen, reflected and refracted (POV-Ray's
+ * no_shadow).  RT_ERR_INVALID_ARGUMENT, RT_ERR_SCENE_COMMITTED. */
+RT_API rt_status rt_object_set_casts_shadow(rt_object *obj, int casts_shadow);
+
 /* World-space axis-aligned bounds: the generic box through the CTM.  Planes
  * are unbounded (infinite components). */
 RT_API rt_status rt_object_bounds(const rt_object *obj, rt_box *out);

@@ -17,6 +17,7 @@
 #include "rt/shapes.h"
 #include "rt/material.h"
 #include "rt/object.h"
+#include "rt/csg.h"
 #include "rt/scene.h"
 #include "rt/camera.h"
 #include "rt/shade.h"

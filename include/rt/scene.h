@@ -48,6 +48,16 @@ RT_API rt_status rt_scene_set_ambient(rt_scene *scene, rt_color ambient);
 /* Colour of rays that hit nothing. */
 RT_API rt_status rt_scene_set_background(rt_scene *scene, rt_color background);
 
+/* Limits of the recursion of reflected and refracted rays: a ray tree is at
+ * most max_depth deep (1 = primary rays only, no secondary rays; default 5,
+ * POV-Ray's max_trace_level), and a branch whose weight (the product of the
+ * reflectivities/transparencies along it, largest channel) falls below
+ * min_weight is not traced (default 1/255: it could not change an 8-bit
+ * pixel).  Errors: RT_ERR_INVALID_ARGUMENT (depth < 1 or > RT_MAX_TRACE_DEPTH,
+ * weight outside [0, 1]), RT_ERR_NOT_FINITE, RT_ERR_SCENE_COMMITTED. */
+#define RT_MAX_TRACE_DEPTH 64
+RT_API rt_status rt_scene_set_trace_limits(rt_scene *scene, int max_depth, double min_weight);
+
 /* Freezes the scene for tracing (see above).  Committing twice is RT_OK. */
 RT_API rt_status rt_scene_commit(rt_scene *scene);
 

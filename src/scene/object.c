@@ -16,6 +16,7 @@ static rt_status object_new(rt_shape_kind kind, double param, unsigned flags,
     o->kind = kind;
     o->param = param;
     o->flags = flags;
+    o->casts_shadow = 1;
     o->ctm = rt_mat4_identity();
     o->inv = o->ctm;
     rt_material_init(&o->material);
@@ -106,6 +107,16 @@ rt_status rt_object_get_material(const rt_object *obj, rt_material *out)
     if (obj == NULL || out == NULL)
         return RT_ERR_INVALID_ARGUMENT;
     *out = obj->material;
+    return RT_OK;
+}
+
+rt_status rt_object_set_casts_shadow(rt_object *obj, int casts_shadow)
+{
+    if (obj == NULL)
+        return RT_ERR_INVALID_ARGUMENT;
+    if (obj->frozen)
+        return RT_ERR_SCENE_COMMITTED;
+    obj->casts_shadow = casts_shadow != 0;
     return RT_OK;
 }
 

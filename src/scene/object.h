@@ -10,6 +10,7 @@ struct rt_object {
     double param;          /* taper s, or torus minor radius r             */
     int owned;             /* belongs to a scene                            */
     int frozen;            /* its scene is committed                        */
+    int casts_shadow;      /* blocks shadow feelers (default 1)             */
     rt_mat4 ctm;           /* M                                             */
     rt_mat4 inv;           /* M⁻¹, cached by rt_object_set_transform        */
     rt_material material;

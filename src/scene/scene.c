@@ -13,6 +13,8 @@ rt_status rt_scene_create(rt_scene **out)
     memset(s, 0, sizeof *s);
     s->objects = NULL;
     s->lights = NULL;
+    s->max_depth = 5;
+    s->min_weight = 1.0 / 255;
     *out = s;
     return RT_OK;
 }
@@ -131,6 +133,21 @@ rt_status rt_scene_set_background(rt_scene *scene, rt_color background)
     return RT_OK;
 }
 
+rt_status rt_scene_set_trace_limits(rt_scene *scene, int max_depth, double min_weight)
+{
+    if (scene == NULL)
+        return RT_ERR_INVALID_ARGUMENT;
+    if (scene->committed)
+        return RT_ERR_SCENE_COMMITTED;
+    if (!isfinite(min_weight))
+        return RT_ERR_NOT_FINITE;
+    if (max_depth < 1 || max_depth > RT_MAX_TRACE_DEPTH || !(min_weight >= 0 && min_weight <= 1))
+        return RT_ERR_INVALID_ARGUMENT;
+    scene->max_depth = max_depth;
+    scene->min_weight = min_weight;
+    return RT_OK;
+}
+
 rt_status rt_scene_commit(rt_scene *scene)
 {
     size_t i;
@@ -174,7 +191,10 @@ int rt__scene_occluded(const rt_scene *s, const rt_ray *ray)
     for (i = 0; i < s->object_count; i++) {
         const rt_object *o = s->objects[i];
         rt_hitinfo hits[RT_MAX_SHAPE_HITS];
-        rt_ray g = rt__object_generic_ray(o, ray);
+        rt_ray g;
+        if (!o->casts_shadow)
+            continue;
+        g = rt__object_generic_ray(o, ray);
         if (rt__shape_hit(o, &g, hits) > 0 && hits[0].t < 1)
             return 1;
     }

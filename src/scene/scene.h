@@ -11,6 +11,8 @@ struct rt_scene {
     size_t light_count, light_capacity;
     rt_color ambient;
     rt_color background;
+    int max_depth;         /* see rt_scene_set_trace_limits                 */
+    double min_weight;
     int committed;
 };
 

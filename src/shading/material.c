@@ -11,6 +11,10 @@ void rt_material_init(rt_material *m)
     m->specular = rt_color_make(0, 0, 0);
     m->emissive = rt_color_make(0, 0, 0);
     m->shininess = 1;
+    m->reflectivity = rt_color_make(0, 0, 0);
+    m->transparency = rt_color_make(0, 0, 0);
+    m->ior = 1;
+    m->fresnel = 0;
 }
 
 static int color_ok(rt_color c, rt_status *st)
@@ -32,8 +36,13 @@ rt_status rt_material_validate(const rt_material *m)
     if (m == NULL)
         return RT_ERR_INVALID_ARGUMENT;
     if (!color_ok(m->ambient, &st) || !color_ok(m->diffuse, &st) ||
-        !color_ok(m->specular, &st) || !color_ok(m->emissive, &st))
+        !color_ok(m->specular, &st) || !color_ok(m->emissive, &st) ||
+        !color_ok(m->reflectivity, &st) || !color_ok(m->transparency, &st))
         return st;
+    if (!isfinite(m->ior))
+        return RT_ERR_NOT_FINITE;
+    if (!(m->ior > 0))
+        return RT_ERR_INVALID_ARGUMENT;
     if (!isfinite(m->shininess))
         return RT_ERR_NOT_FINITE;
     if (m->shininess < 0)

@@ -5,61 +5,55 @@
 /*
  * Method.
  *
- * 1. Shift.  The ray is first moved to its point of closest approach P to
- *    O = (0,0,1/2), the centre of the bounding box: r(t) = P + c τ with
- *    t = t0 + τ.  Every hit lies within √1.25 of O, so P, τ c and every
- *    quantity below are O(1) (times powers of |c|): a far origin (|S| up to
- *    1e8) cancels nowhere except in forming P, whose rounding (ε|S|) moves
- *    the hit by about one ulp of t.  The parametrisation is exact, so no
- *    tolerance is involved.
+ * 1. Cone coordinates.  With k = s − 1 and u = 1 + k z (the radius at
+ *    height z) the side is the unit double cone x² + y² = u², i.e. Q = 0
+ *    for the Minkowski form Q(p) = px² + py² − pu².  The ray is
+ *    p = P + D t with P = (Sx, Sy, 1 + k Sz), D = (cx, cy, k cz), so
+ *        Q(t) = A t² + 2 B t + C,  A = <D,D>, B = <P,D>, C = <P,P>.
+ *    s = 1 is the plain cylinder (Du = 0, Pu = 1).
  *
- * 2. Cone coordinates.  With k = s − 1 and u = 1 + k z (the radius at height
- *    z) the side is the unit double cone x² + y² = u², i.e. Q = 0 with the
- *    Minkowski form Q(p) = px² + py² − pu².  The ray is p = P~ + D τ with
- *    P~ = (Px, Py, 1 + k Pz), D = (cx, cy, k cz), so
- *        Q(τ) = A τ² + 2 B τ + C,
- *        A = <D,D>, B = <P~,D>, C = <P~,P~>.
- *    s = 1 is the plain cylinder (D_u = 0, P~_u = 1).
+ * 2. No cancellation.  Everything is formed from the exact inputs S and c
+ *    (no shifted origin, whose rounding would cost ulps) with error-free
+ *    products (FMA) and compensated sums, i.e. in about twice the working
+ *    precision: Pu = 1 + k Sz is kept as pu + pul; A, B, C are compensated
+ *    sums of exact products.  The discriminant is not B² − AC (which
+ *    cancels for far origins and grazing rays) but, by Lagrange's identity
+ *    for this metric, the wedge P ∧ D:
+ *        B² − AC = Lxu² + Lyu² − Lxy²,   Lij = Pi Dj − Pj Di,
+ *    each Lij a double-double, the sum compensated.  The roots are q/A and
+ *    C/q with q = −(B + sign(B)√disc).  Measured against a quad-precision
+ *    reference: at most 3 ulps of t on easy, far (|S| to 1e8), scaled
+ *    (|c| from 1e-8 to 1e8), axis-aligned grazing and inside rays.
  *
- * 3. Discriminant without cancellation.  B² − AC is not formed from B² and
- *    AC (they cancel for grazing rays); Lagrange's identity for this metric
- *    gives it from the wedge P~ ∧ D:
- *        B² − AC = Lxu² + Lyu² − Lxy²,   Lij = P~i Dj − P~j Di,
- *    each Lij computed with an FMA (Kahan's difference of products, error
- *    ~1 ulp of Lij itself) and the final difference of squares as
- *    (h − |Lxy|)(h + |Lxy|), h = √(Lxu² + Lyu²).  The roots are then
- *    q/A and C/q with q = −(B + sign(B)√disc): no cancellation either.
- *
- * 4. Solid interval.  The closed solid is convex: it is the set
- *    {Q <= 0, on the u >= 0 nappe} ∩ {0 <= z <= 1}.  The ray's interval in it
- *    is the side interval clipped by the two slab planes (as for a box); the
- *    entry is whichever constraint binds last, the exit whichever binds
- *    first.  Hence a ray through the rim gets exactly one hit there (side or
- *    disk, never both, never neither), and entering/exiting alternate.
+ * 3. Solid interval.  The closed solid is convex: it is the set
+ *    {Q <= 0, on the u >= 0 nappe} ∩ {0 <= z <= 1}.  The ray's interval in
+ *    it is the side interval clipped by the two slab planes (as for a box):
+ *    the entry is whichever constraint binds last, the exit whichever binds
+ *    first.  Hence a ray through the rim gets exactly one hit there (side
+ *    or disk, never both, never neither) and entering/exiting alternate.
  *    Every crossing of the side sheet or of a disk is an end of this
- *    interval, so the open variants are the same interval with the hits on
- *    omitted disks dropped; there is_entering (entry = d·n < 0) stays right.
- *    For s = 0 the plane z = 1 is not a surface: it coincides with u = 0,
- *    the apex, and only selects the nappe, so a hit there is a side hit.
+ *    interval, so an open variant is the same interval with the hits on its
+ *    omitted disks dropped; there is_entering (d·n < 0) stays right.
+ *    For s = 0 the plane z = 1 is not a surface: it is u = 0, the apex, and
+ *    only bounds the nappe, so a hit there is a side hit.
  *
- *    The side interval by the sign of A (no threshold: when A is rounding
- *    noise around 0 the far root is astronomically far and every branch
- *    clips to the same slab segment):
+ *    The side interval follows the sign of A, with no threshold (when A is
+ *    rounding noise around 0 the far root is astronomically far and every
+ *    branch clips to the same slab segment):
  *      A > 0  a chord [r1, r2] inside one nappe, kept if its midpoint has
- *             u >= 0 (rejects the mirror nappe beyond the apex);
- *      A < 0  two half-lines, one per nappe: [r2, ∞) if D_u > 0 (u grows
- *             along the ray) else (−∞, r1];
+ *             u >= 0 (this rejects the mirror nappe beyond the apex);
+ *      A < 0  two half-lines, one per nappe: [r2, ∞) if Du > 0 (u grows
+ *             along the ray), else (−∞, r1];
  *      A = 0  (ray parallel to a generator, or to the axis when s = 1)
- *             Q is linear: a half-line on the nappe D_u points into, the
- *             whole line or nothing.
+ *             Q is linear: a half-line on the nappe Du points into, the
+ *             whole line (parallel to the axis, inside) or nothing.
  *
  * A ray that only touches the solid (zero-length interval) gives no hits.
+ * The routine has no tolerance at all.
  */
 
-/* Error-free transformations (FMA): a*b = *p + *e and a + b = *s + *e
- * exactly.  They let the few sums below that cancel (the discriminant
- * near tangency, the quadratic's coefficients for a cone) be formed in
- * about twice the working precision, without any tolerance. */
+/* Error-free transformations: a*b = *p + *e and a + b = *s + *e exactly
+ * (the first by FMA, the second by Knuth's TwoSum). */
 static void two_prod(double a, double b, double *p, double *e)
 {
     *p = a * b;
@@ -106,7 +100,6 @@ int rt_tapered_cylinder_hit(double s, unsigned flags, const rt_ray *ray,
     double disc, q, r1, r2;
     double lo = -INFINITY, hi = INFINITY;
     int lo_surf = RT_CYL_SIDE, hi_surf = RT_CYL_SIDE, n = 0;
-    rt_vec3 P;
 
     if (!(s >= 0.0 && s <= 1.0))
         return 0;
@@ -116,12 +109,10 @@ int rt_tapered_cylinder_hit(double s, unsigned flags, const rt_ray *ray,
     if (!(cc > 0) || !isfinite(cc))
         return 0;
 
-    P = S;
-
-    /* 2. the quadratic in cone coordinates; P~u = pu + pul exactly */
+    /* 1-2. the quadratic in cone coordinates; Pu + Pul = 1 + k Sz */
     {
         double kz, kze, x[8];
-        two_prod(k, P.z, &kz, &kze);
+        two_prod(k, S.z, &kz, &kze);
         two_sum(1.0, kz, &Pu, &Pul);
         Pul += kze;
         Du = k * c.z;
@@ -129,21 +120,21 @@ int rt_tapered_cylinder_hit(double s, unsigned flags, const rt_ray *ray,
         two_prod(c.y, c.y, &x[2], &x[3]);
         two_prod(-Du, Du, &x[4], &x[5]);
         A = sum2(x, 6);
-        two_prod(P.x, c.x, &x[0], &x[1]);
-        two_prod(P.y, c.y, &x[2], &x[3]);
+        two_prod(S.x, c.x, &x[0], &x[1]);
+        two_prod(S.y, c.y, &x[2], &x[3]);
         two_prod(-Pu, Du, &x[4], &x[5]);
         x[6] = -Pul * Du;
         B = sum2(x, 7);
-        two_prod(P.x, P.x, &x[0], &x[1]);
-        two_prod(P.y, P.y, &x[2], &x[3]);
+        two_prod(S.x, S.x, &x[0], &x[1]);
+        two_prod(S.y, S.y, &x[2], &x[3]);
         two_prod(-Pu, Pu, &x[4], &x[5]);
         x[6] = -2.0 * Pu * Pul;
         C = sum2(x, 7);
 
-        /* 3. the discriminant from the wedge P~ ∧ D, each Lij = hi + lo */
-        wedge(P.x, c.y, P.y, c.x, 0.0, &Lxy, &Lxyl);
-        wedge(P.x, Du, Pu, c.x, Pul * c.x, &Lxu, &Lxul);
-        wedge(P.y, Du, Pu, c.y, Pul * c.y, &Lyu, &Lyul);
+        /* the discriminant from the wedge P ∧ D, each Lij = hi + lo */
+        wedge(S.x, c.y, S.y, c.x, 0.0, &Lxy, &Lxyl);
+        wedge(S.x, Du, Pu, c.x, Pul * c.x, &Lxu, &Lxul);
+        wedge(S.y, Du, Pu, c.y, Pul * c.y, &Lyu, &Lyul);
         two_prod(Lxu, Lxu, &x[0], &x[1]);
         two_prod(Lyu, Lyu, &x[2], &x[3]);
         two_prod(-Lxy, Lxy, &x[4], &x[5]);
@@ -151,7 +142,7 @@ int rt_tapered_cylinder_hit(double s, unsigned flags, const rt_ray *ray,
         disc = sum2(x, 7);
     }
 
-    /* 4a. the side interval [lo, hi] (on the u >= 0 nappe) */
+    /* 3a. the side interval [lo, hi] (on the u >= 0 nappe) */
     if (A != 0) {
         if (disc < 0) {
             if (A > 0)
@@ -178,7 +169,7 @@ int rt_tapered_cylinder_hit(double s, unsigned flags, const rt_ray *ray,
         }
     } else if (B != 0) {
         double r = -C / (2.0 * B);
-        if (B > 0) {                   /* inside for τ <= r            */
+        if (B > 0) {                   /* inside for t <= r            */
             if (Du > 0)
                 return 0;
             hi = r;
@@ -191,10 +182,10 @@ int rt_tapered_cylinder_hit(double s, unsigned flags, const rt_ray *ray,
         return 0;                      /* parallel to the axis, outside */
     }
 
-    /* 4b. clip by the slab 0 <= z <= 1 */
+    /* 3b. clip by the slab 0 <= z <= 1 */
     if (c.z != 0) {
-        double tb = -P.z / c.z;        /* z = 0 */
-        double tc = (1.0 - P.z) / c.z; /* z = 1 (for s = 0: u = 0, the apex) */
+        double tb = -S.z / c.z;        /* z = 0 */
+        double tc = (1.0 - S.z) / c.z; /* z = 1 (for s = 0: u = 0, the apex) */
         int cap = s > 0 ? RT_CYL_CAP : RT_CYL_SIDE;
         if (c.z > 0) {
             if (tb > lo) { lo = tb; lo_surf = RT_CYL_BASE; }
@@ -203,13 +194,13 @@ int rt_tapered_cylinder_hit(double s, unsigned flags, const rt_ray *ray,
             if (tc > lo) { lo = tc; lo_surf = cap; }
             if (tb < hi) { hi = tb; hi_surf = RT_CYL_BASE; }
         }
-    } else if (!(P.z >= 0 && P.z <= 1)) {
+    } else if (!(S.z >= 0 && S.z <= 1)) {
         return 0;
     }
     if (!(lo < hi))
         return 0;                      /* missed, or only touched      */
 
-    /* 5. report the ends at t > 0 that are surfaces of this variant */
+    /* report the ends at t > 0 that are surfaces of this variant */
     {
         const double ts[2] = { lo, hi };
         const int surf[2] = { lo_surf, hi_surf };

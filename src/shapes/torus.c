@@ -88,11 +88,24 @@ static int sign_at(const torus_line *L, double u, double *f)
     return g > 0 ? 1 : g < 0 ? -1 : 0;
 }
 
-/* The root of F'(u) = 4u³ + 2pu + q in [a, b], F'(a) of sign sa. */
+/* The root of F'(u) = 4u³ + 2pu + q in [a, b], F'(a) of sign sa; fa, fb the
+ * values of F' there.  An end that is a root of F'' (crit_a, crit_b) gives the
+ * first guess from F''s local quadratic model, as in root_refine below. */
 static double crit_refine(const torus_line *L, double a, double b, int sa,
-                          double fa, double fb)
+                          double fa, double fb, int crit_a, int crit_b)
 {
-    double x = a + (b - a) * (fa / (fa - fb));
+    double x = 0.5 * (a + b);
+    if (crit_a && (!crit_b || fabs(fa) <= fabs(fb))) {
+        double w = -2.0 * fa / (24.0 * a);
+        if (w > 0.0)
+            x = a + sqrt(w);
+    } else if (crit_b) {
+        double w = -2.0 * fb / (24.0 * b);
+        if (w > 0.0)
+            x = b - sqrt(w);
+    }
+    if (!(x > a && x < b))
+        x = a + (b - a) * (fa / (fa - fb));
     if (!(x > a && x < b))
         x = 0.5 * (a + b);
     for (int it = 0; it < TORUS_MAX_ITER; it++) {
@@ -114,11 +127,26 @@ static double crit_refine(const torus_line *L, double a, double b, int sa,
 }
 
 /* The root of F in [a, b] where the torus function has sign sa at a and −sa
- * at b; fa, fb the computed F there (first guess only). */
+ * at b; fa, fb the computed F there.  `crit_a`/`crit_b` say whether the end
+ * is a critical point of F (F' = 0): from such an end the first guess is the
+ * root of F's local quadratic model F(e) + F''(e) (x − e)² / 2, which is very
+ * good on thin tori (F ≈ 4 G near the tube and G is nearly quadratic there)
+ * and fine elsewhere; otherwise regula falsi; the midpoint as a last resort. */
 static double root_refine(const torus_line *L, double a, double b, int sa,
-                          double fa, double fb)
+                          double fa, double fb, int crit_a, int crit_b)
 {
     double x = a + (b - a) * (fa / (fa - fb));
+    if (crit_a && (!crit_b || fabs(fa) <= fabs(fb))) {
+        double w = -2.0 * fa / (12.0 * a * a + 2.0 * L->p);
+        if (w > 0.0)
+            x = a + sqrt(w);
+    } else if (crit_b) {
+        double w = -2.0 * fb / (12.0 * b * b + 2.0 * L->p);
+        if (w > 0.0)
+            x = b - sqrt(w);
+    }
+    if (!(x > a && x < b))
+        x = a + (b - a) * (fa / (fa - fb));
     if (!(x > a && x < b))
         x = 0.5 * (a + b);
     for (int it = 0; it < TORUS_MAX_ITER; it++) {
@@ -233,15 +261,21 @@ int rt_torus_hit(double r, const rt_ray *ray, rt_hitinfo hits[RT_TORUS_MAX_HITS]
             else if ((cv[i] < 0.0 && cv[i + 1] > 0.0) ||
                      (cv[i] > 0.0 && cv[i + 1] < 0.0))
                 pts[np++] = crit_refine(&L, cp[i], cp[i + 1],
-                                        cv[i] > 0.0 ? 1 : -1, cv[i], cv[i + 1]);
+                                        cv[i] > 0.0 ? 1 : -1, cv[i], cv[i + 1],
+                                        i > 0, i + 1 < nc - 1);
         }
     }
     pts[np++] = hi;
 
     /* 3b. signs at the points.  The ends of [lo, hi] are outside the torus,
      * except lo when it is the ray's start: then ask G at S itself. */
-    for (int i = 0; i < np; i++)
+    for (int i = 1; i < np - 1; i++)
         sgn[i] = sign_at(&L, pts[i], &val[i]);
+    {
+        double df, eb;
+        val[0] = quartic(&L, pts[0], &df, &eb);
+        val[np - 1] = quartic(&L, pts[np - 1], &df, &eb);
+    }
     sgn[np - 1] = 1;
     if (lo_is_start) {
         double gs = tube_g(S.x, S.y, S.z, r);
@@ -265,7 +299,8 @@ int rt_torus_hit(double r, const rt_ray *ray, rt_hitinfo hits[RT_TORUS_MAX_HITS]
                     last = i;
                 continue;
             }
-            u = root_refine(&L, pts[last], pts[i], sgn[last], val[last], val[i]);
+            u = root_refine(&L, pts[last], pts[i], sgn[last], val[last], val[i],
+                            last > 0, i < np - 1);
             /* 5. polish on G along the original ray */
             t = (t0 + u) / cl;
             ta = (t0 + pts[last]) / cl;
