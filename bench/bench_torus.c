@@ -18,7 +18,10 @@
  *   alt:raw       — rt__solve_quartic on the textbook quartic in t built
  *                   straight from S and c (no shift, no normalisation).
  * A reported hit matches a reference root when their relative difference is
- * below MATCH_TOL; everything else is a miss or a false root.
+ * below max(MATCH_TOL, 64 × its condition × ulp) (a root of a grazing ray
+ * is only defined to that accuracy by the double input); everything else is
+ * a miss or a false root.  "cond-ulps" is the max error divided by that
+ * condition × ulp: how many ulps of the input's own uncertainty.
  */
 #define _POSIX_C_SOURCE 199309L
 #include <float.h>
@@ -303,6 +306,19 @@ static int cmp_double(const void *a, const void *b)
 
 typedef struct { long roots, miss, falses, miss_illcond, false_illcond, rays; double maxrel, maxcond; } tally;
 
+/* Condition of a root t: relative change of t per relative change (one ulp)
+ * of the input, |∇G| (|S| + |c| t) / (|∇G·c| t) · DBL_EPSILON / 2. */
+static double root_condition(const ray_case *k, long double t)
+{
+    long double x = k->ray.start.x + k->ray.dir.x * t, y = k->ray.start.y + k->ray.dir.y * t;
+    long double z = k->ray.start.z + k->ray.dir.z * t, rho = sqrtl(x * x + y * y);
+    long double kk = 1 - 1 / rho, gx = kk * x, gy = kk * y, gz = z;
+    long double dg = gx * k->ray.dir.x + gy * k->ray.dir.y + gz * k->ray.dir.z;
+    long double ng = sqrtl(gx * gx + gy * gy + gz * gz);
+    long double sc = rt_vec3_length(k->ray.start) + rt_vec3_length(k->ray.dir) * t;
+    return (double)(ng * sc / (fabsl(dg) * t)) * DBL_EPSILON / 2;
+}
+
 static void score(tally *T, const ray_case *k, const long double *ref, int nref,
                   const double *got, int ngot)
 {
@@ -317,9 +333,12 @@ static void score(tally *T, const ray_case *k, const long double *ref, int nref,
             double rel = (double)(fabsl((long double)got[j] - ref[i]) / fabsl(ref[i]));
             if (!used[j] && rel < bestrel) { bestrel = rel; best = j; }
         }
-        if (best >= 0 && bestrel <= MATCH_TOL) {
+        double cond = root_condition(k, ref[i]);
+        if (best >= 0 && bestrel <= fmax(MATCH_TOL, 64 * cond)) {
             used[best] = 1;
             if (!illcond && bestrel > T->maxrel) T->maxrel = bestrel;
+            if (!illcond && bestrel / fmax(cond, DBL_EPSILON / 2) > T->maxcond)
+                T->maxcond = bestrel / fmax(cond, DBL_EPSILON / 2);
         } else if (illcond) {
             T->miss_illcond++;
         } else {
@@ -337,8 +356,8 @@ int main(int argc, char **argv)
     double *all_times = malloc(sizeof(double) * (size_t)per * 5 * FAM_COUNT);
     long nall = 0;
     mpfr_inits2(REF_PREC, tmp_a, tmp_b, (mpfr_ptr)0);
-    printf("%-24s %6s %6s | %-26s | %-12s %-12s | %s\n", "family", "rays", "roots",
-           "rt_torus_hit miss/false  maxrel", "alt:depressed", "alt:raw", "median ns/call");
+    printf("%-22s %5s %5s | %-44s | %-11s %-11s | %s\n", "family", "rays", "roots",
+           "rt_torus_hit: miss false maxrel (cond-ulps)", "depressed", "raw", "median ns");
     for (int fam = 0; fam < FAM_COUNT; fam++) {
         tally T, T2, T3;
         int nt = 0;
@@ -370,8 +389,8 @@ int main(int argc, char **argv)
             }
         }
         qsort(times, (size_t)nt, sizeof(double), cmp_double);
-        printf("%-24s %6ld %6ld | %5ld %5ld %9.2e (+%ld/%ld k>=13) | %5ld/%-5ld %5ld/%-5ld | %6.1f\n",
-               FAM_NAME[fam], T.rays, T.roots, T.miss, T.falses, T.maxrel,
+        printf("%-22s %5ld %5ld | %4ld %4ld %8.1e (%5.1f) [k>=13: %ld/%ld] | %4ld/%-5ld %4ld/%-5ld | %6.1f\n",
+               FAM_NAME[fam], T.rays, T.roots, T.miss, T.falses, T.maxrel, T.maxcond,
                T.miss_illcond, T.false_illcond, T2.miss, T2.falses, T3.miss, T3.falses,
                times[nt / 2]);
         fflush(stdout);

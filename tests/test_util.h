@@ -16,9 +16,13 @@ static inline double ulps_between(double a, double b)
     int64_t ia, ib;
     memcpy(&ia, &a, sizeof ia);
     memcpy(&ib, &b, sizeof ib);
+    /* map the sign-magnitude bit patterns onto one ordered integer line and
+     * subtract as integers (a double subtraction would round away the
+     * distance between nearby values) */
     if (ia < 0) ia = INT64_MIN - ia;
     if (ib < 0) ib = INT64_MIN - ib;
-    return fabs((double)ia - (double)ib);
+    return ia >= ib ? (double)((uint64_t)ia - (uint64_t)ib)
+                    : (double)((uint64_t)ib - (uint64_t)ia);
 }
 
 #define assert_near(a, b, tol) do { \

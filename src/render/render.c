@@ -41,8 +41,10 @@ rt_status rt_render(const rt_scene *scene, const rt_camera *cam,
 {
     rt_status st = check(scene, cam, o, rgb);
     int B, bx0, bx1, by0, by1, bx, by;
+    rt__trace tr;
     if (st != RT_OK)
         return st;
+    rt__trace_init(&tr);
     B = o->block_size;
     /* the blocks that overlap the region, counted on the whole image's grid */
     bx0 = o->x0 / B;
@@ -57,7 +59,7 @@ rt_status rt_render(const rt_scene *scene, const rt_camera *cam,
             int px0 = bx * B, px1 = px0 + B, x, y;
             rt_ray ray = rt_camera_ray(cam, o->width, o->height,
                                        bx * B + 0.5 * B, by * B + 0.5 * B);
-            rt_color c = rt__shade(scene, &ray);
+            rt_color c = rt__shade(scene, &ray, &tr);
             if (px0 < o->x0) px0 = o->x0;
             if (px1 > o->x1) px1 = o->x1;
             for (y = py0; y < py1; y++) {
@@ -70,5 +72,7 @@ rt_status rt_render(const rt_scene *scene, const rt_camera *cam,
             }
         }
     }
-    return RT_OK;
+    st = tr.status;
+    rt__trace_release(&tr);
+    return st;
 }

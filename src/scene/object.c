@@ -44,11 +44,23 @@ rt_status rt_object_create_torus(double r, rt_object **out)
     return object_new(RT_SHAPE_TORUS, r, 0, out);
 }
 
+/* Frees an object and, for a boolean object, its operands. */
+void rt__object_free(rt_object *o)
+{
+    if (o == NULL)
+        return;
+    if (o->kind == RT_SHAPE_BOOLEAN) {
+        rt__object_free(o->a);
+        rt__object_free(o->b);
+    }
+    rt__free(o);
+}
+
 void rt_object_destroy(rt_object *obj)
 {
     if (obj == NULL || obj->owned)
         return;
-    rt__free(obj);
+    rt__object_free(obj);
 }
 
 rt_shape_kind rt_object_shape(const rt_object *obj)
@@ -88,6 +100,16 @@ rt_status rt_object_get_inverse_transform(const rt_object *obj, rt_mat4 *out)
     return RT_OK;
 }
 
+/* A boolean object's material is its leaves' material. */
+static void set_material_tree(rt_object *o, const rt_material *m)
+{
+    o->material = *m;
+    if (o->kind == RT_SHAPE_BOOLEAN) {
+        set_material_tree(o->a, m);
+        set_material_tree(o->b, m);
+    }
+}
+
 rt_status rt_object_set_material(rt_object *obj, const rt_material *material)
 {
     rt_status st;
@@ -98,7 +120,7 @@ rt_status rt_object_set_material(rt_object *obj, const rt_material *material)
     st = rt_material_validate(material);
     if (st != RT_OK)
         return st;
-    obj->material = *material;
+    set_material_tree(obj, material);
     return RT_OK;
 }
 
@@ -120,11 +142,16 @@ rt_status rt_object_set_casts_shadow(rt_object *obj, int casts_shadow)
     return RT_OK;
 }
 
-/* The generic shape's own bounding box. */
-static rt_box generic_bounds(const rt_object *o)
+/* The shape's box in its own coordinates; for a boolean object the operands'
+ * boxes in its space (intersection: their overlap; difference: the first). */
+static rt_box parent_bounds(const rt_object *o, int solid);
+
+/* `solid`: bound the solid, not just the surface — they differ for the
+ * plane, whose solid is the half-space z <= 0 (what a boolean object uses). */
+static rt_box local_bounds(const rt_object *o, int solid)
 {
     rt_box b;
-    double e = 1;
+    double e;
     b.lo = rt_vec3_make(-1, -1, -1);
     b.hi = rt_vec3_make(1, 1, 1);
     switch (o->kind) {
@@ -132,7 +159,7 @@ static rt_box generic_bounds(const rt_object *o)
         b.lo.z = 0;
         break;
     case RT_SHAPE_PLANE:
-        b.lo = rt_vec3_make(-INFINITY, -INFINITY, 0);
+        b.lo = rt_vec3_make(-INFINITY, -INFINITY, solid ? -INFINITY : 0);
         b.hi = rt_vec3_make(INFINITY, INFINITY, 0);
         break;
     case RT_SHAPE_SQUARE:
@@ -144,6 +171,18 @@ static rt_box generic_bounds(const rt_object *o)
         b.lo = rt_vec3_make(-e, -e, -o->param);
         b.hi = rt_vec3_make(e, e, o->param);
         break;
+    case RT_SHAPE_BOOLEAN: {
+        rt_box ba = parent_bounds(o->a, 1), bb = parent_bounds(o->b, 1);
+        b = ba;
+        if (o->op == RT_CSG_UNION) {
+            b.lo = rt_vec3_make(fmin(ba.lo.x, bb.lo.x), fmin(ba.lo.y, bb.lo.y), fmin(ba.lo.z, bb.lo.z));
+            b.hi = rt_vec3_make(fmax(ba.hi.x, bb.hi.x), fmax(ba.hi.y, bb.hi.y), fmax(ba.hi.z, bb.hi.z));
+        } else if (o->op == RT_CSG_INTERSECTION) {
+            b.lo = rt_vec3_make(fmax(ba.lo.x, bb.lo.x), fmax(ba.lo.y, bb.lo.y), fmax(ba.lo.z, bb.lo.z));
+            b.hi = rt_vec3_make(fmin(ba.hi.x, bb.hi.x), fmin(ba.hi.y, bb.hi.y), fmin(ba.hi.z, bb.hi.z));
+        }
+        break;
+    }
     default:
         break;
     }
@@ -152,24 +191,21 @@ static rt_box generic_bounds(const rt_object *o)
 
 /* Arvo's method: the box's centre goes through M, its half-extents through
  * |M|.  Infinite extents (planes) stay infinite on every axis they reach. */
-rt_status rt_object_bounds(const rt_object *obj, rt_box *out)
+static rt_box parent_bounds(const rt_object *o, int solid)
 {
-    rt_box g, w;
+    rt_box g = local_bounds(o, solid), w;
     double c[3], e[3], lo[3], hi[3];
     int i, j;
-    if (obj == NULL || out == NULL)
-        return RT_ERR_INVALID_ARGUMENT;
-    g = generic_bounds(obj);
     lo[0] = g.lo.x; lo[1] = g.lo.y; lo[2] = g.lo.z;
     hi[0] = g.hi.x; hi[1] = g.hi.y; hi[2] = g.hi.z;
     for (i = 0; i < 3; i++) {
-        if (isinf(hi[i])) { c[i] = 0; e[i] = INFINITY; }
+        if (isinf(lo[i]) || isinf(hi[i])) { c[i] = 0; e[i] = INFINITY; }
         else { c[i] = 0.5 * (lo[i] + hi[i]); e[i] = 0.5 * (hi[i] - lo[i]); }
     }
     for (i = 0; i < 3; i++) {
-        double ci = obj->ctm.m[i][3], ei = 0;
+        double ci = o->ctm.m[i][3], ei = 0;
         for (j = 0; j < 3; j++) {
-            double a = obj->ctm.m[i][j];
+            double a = o->ctm.m[i][j];
             if (a == 0)
                 continue;          /* 0 · ∞ contributes nothing */
             ci += a * c[j];
@@ -180,7 +216,19 @@ rt_status rt_object_bounds(const rt_object *obj, rt_box *out)
     }
     w.lo = rt_vec3_make(lo[0], lo[1], lo[2]);
     w.hi = rt_vec3_make(hi[0], hi[1], hi[2]);
-    *out = w;
+    return w;
+}
+
+rt_box rt__object_parent_bounds(const rt_object *o)
+{
+    return parent_bounds(o, 0);
+}
+
+rt_status rt_object_bounds(const rt_object *obj, rt_box *out)
+{
+    if (obj == NULL || out == NULL)
+        return RT_ERR_INVALID_ARGUMENT;
+    *out = rt__object_parent_bounds(obj);
     return RT_OK;
 }
 
@@ -199,6 +247,8 @@ int rt__shape_hit(const rt_object *o, const rt_ray *g, rt_hitinfo hits[RT_MAX_SH
         return rt_square_hit(g, hits);
     case RT_SHAPE_DISK:
         return rt_disk_hit(g, hits);
+    case RT_SHAPE_TORUS:
+        return rt_torus_hit(o->param, g, hits);
     default:
         return 0;
     }
@@ -211,6 +261,31 @@ void rt__hit_to_world(const rt_object *o, const rt_ray *world, rt_hitinfo *hit)
     hit->object = o;
 }
 
+/* rt_object_hit for a boolean object: the merged list, finished in world space. */
+static rt_status boolean_hit(const rt_object *obj, const rt_ray *ray, rt_intersection *list)
+{
+    rt__trace tr;
+    size_t n = 0, i;
+    int inside;
+    rt_status st = RT_OK;
+    rt__trace_init(&tr);
+    if (!rt__object_collect(obj, ray, &tr, 0, &n, &inside))
+        st = tr.status;
+    if (st == RT_OK)
+        st = rt__intersection_reserve(list, n);
+    if (st == RT_OK) {
+        for (i = 0; i < n; i++) {
+            rt_hitinfo *h = &list->hits[i];
+            *h = tr.hits[i];
+            h->point = rt_ray_at(ray, h->t);
+            h->normal = rt_vec3_normalize(h->normal);
+        }
+        list->count = n;
+    }
+    rt__trace_release(&tr);
+    return st;
+}
+
 rt_status rt_object_hit(const rt_object *obj, const rt_ray *ray, rt_intersection *list)
 {
     rt_hitinfo hits[RT_MAX_SHAPE_HITS];
@@ -220,6 +295,8 @@ rt_status rt_object_hit(const rt_object *obj, const rt_ray *ray, rt_intersection
     if (obj == NULL || ray == NULL || list == NULL)
         return RT_ERR_INVALID_ARGUMENT;
     list->count = 0;
+    if (obj->kind == RT_SHAPE_BOOLEAN)
+        return boolean_hit(obj, ray, list);
     g = rt__object_generic_ray(obj, ray);
     n = rt__shape_hit(obj, &g, hits);
     st = rt__intersection_reserve(list, (size_t)n);

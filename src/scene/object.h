@@ -2,7 +2,9 @@
 #ifndef RT_SCENE_OBJECT_H
 #define RT_SCENE_OBJECT_H
 #include "rt/object.h"
+#include "rt/csg.h"
 #include "core/alloc.h"
+#include "scene/trace.h"
 
 struct rt_object {
     rt_shape_kind kind;
@@ -14,6 +16,9 @@ struct rt_object {
     rt_mat4 ctm;           /* M                                             */
     rt_mat4 inv;           /* M⁻¹, cached by rt_object_set_transform        */
     rt_material material;
+    /* boolean objects only (kind RT_SHAPE_BOOLEAN) */
+    rt_csg_op op;
+    rt_object *a, *b;
 };
 
 /* The world ray in the object's generic coordinates (same t). */
@@ -27,6 +32,21 @@ static inline rt_ray rt__object_generic_ray(const rt_object *o, const rt_ray *wo
  * normals), t > 0, increasing; returns the count (<= RT_MAX_SHAPE_HITS). */
 RT_INTERNAL int rt__shape_hit(const rt_object *o, const rt_ray *generic,
                               rt_hitinfo hits[RT_MAX_SHAPE_HITS]);
+
+/* All hits of `o` with `ray`, given in o's parent space, appended to the
+ * scratch of `tr` at index `base`: *count hits, increasing t, with `object`
+ * the leaf hit and `normal` in the parent space (not normalised; point not
+ * set).  *inside tells whether the ray starts inside the solid.  Returns 0
+ * (with tr->status set) when scratch space could not be allocated. */
+RT_INTERNAL int rt__object_collect(const rt_object *o, const rt_ray *ray, rt__trace *tr,
+                                   size_t base, size_t *count, int *inside);
+
+/* Frees o and, for a boolean object, its operands (whoever owns it). */
+RT_INTERNAL void rt__object_free(rt_object *o);
+
+/* The generic box of a shape in its own space, and the box of an object in
+ * its parent's space (its CTM applied). */
+RT_INTERNAL rt_box rt__object_parent_bounds(const rt_object *o);
 
 /* Turns a generic hit into a world hit: point on the world ray at the same
  * t, unit normal M⁻ᵀ m', object = o. */

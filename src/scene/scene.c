@@ -2,6 +2,8 @@
 #include <string.h>
 #include "scene/scene.h"
 
+static int is_black(rt_color c) { return !(c.r > 0 || c.g > 0 || c.b > 0); }
+
 rt_status rt_scene_create(rt_scene **out)
 {
     rt_scene *s;
@@ -25,7 +27,7 @@ void rt_scene_destroy(rt_scene *scene)
     if (scene == NULL)
         return;
     for (i = 0; i < scene->object_count; i++)
-        rt__free(scene->objects[i]);
+        rt__object_free(scene->objects[i]);
     rt__free(scene->objects);
     rt__free(scene->lights);
     rt__free(scene);
@@ -148,13 +150,26 @@ rt_status rt_scene_set_trace_limits(rt_scene *scene, int max_depth, double min_w
     return RT_OK;
 }
 
+static int any_transparent(const rt_object *o)
+{
+    if (o->kind == RT_SHAPE_BOOLEAN)
+        return any_transparent(o->a) || any_transparent(o->b);
+    return !is_black(o->material.transparency);
+}
+
 rt_status rt_scene_commit(rt_scene *scene)
 {
     size_t i;
     if (scene == NULL)
         return RT_ERR_INVALID_ARGUMENT;
-    for (i = 0; i < scene->object_count; i++)
+    if (scene->committed)
+        return RT_OK;
+    scene->has_transparency = 0;
+    for (i = 0; i < scene->object_count; i++) {
         scene->objects[i]->frozen = 1;
+        if (any_transparent(scene->objects[i]))
+            scene->has_transparency = 1;
+    }
     scene->committed = 1;
     return RT_OK;
 }
@@ -162,42 +177,89 @@ rt_status rt_scene_commit(rt_scene *scene)
 size_t rt_scene_object_count(const rt_scene *scene) { return scene ? scene->object_count : 0; }
 size_t rt_scene_light_count(const rt_scene *scene) { return scene ? scene->light_count : 0; }
 
-int rt__scene_closest(const rt_scene *s, const rt_ray *ray, rt_hitinfo *hit)
+int rt__scene_closest(const rt_scene *s, const rt_ray *ray, rt_hitinfo *hit, rt__trace *tr)
 {
     const rt_object *best = NULL;
     rt_hitinfo best_hit;
+    int best_is_boolean = 0;
     size_t i;
     best_hit.t = INFINITY;
     for (i = 0; i < s->object_count; i++) {
         const rt_object *o = s->objects[i];
-        rt_hitinfo hits[RT_MAX_SHAPE_HITS];
-        rt_ray g = rt__object_generic_ray(o, ray);
-        /* hits come sorted, so the first is this object's closest */
-        if (rt__shape_hit(o, &g, hits) > 0 && hits[0].t < best_hit.t) {
-            best_hit = hits[0];
-            best = o;
+        if (o->kind == RT_SHAPE_BOOLEAN) {
+            size_t n;
+            int inside;
+            if (rt__object_collect(o, ray, tr, 0, &n, &inside) && n > 0 &&
+                tr->hits[0].t < best_hit.t) {
+                best_hit = tr->hits[0];
+                best = o;
+                best_is_boolean = 1;
+            }
+        } else {
+            rt_hitinfo hits[RT_MAX_SHAPE_HITS];
+            rt_ray g = rt__object_generic_ray(o, ray);
+            /* hits come sorted, so the first is this object's closest */
+            if (rt__shape_hit(o, &g, hits) > 0 && hits[0].t < best_hit.t) {
+                best_hit = hits[0];
+                best = o;
+                best_is_boolean = 0;
+            }
         }
     }
     if (best == NULL)
         return 0;
-    rt__hit_to_world(best, ray, &best_hit);
+    if (best_is_boolean) {
+        /* collect gave a world normal and the leaf object already */
+        best_hit.point = rt_ray_at(ray, best_hit.t);
+        best_hit.normal = rt_vec3_normalize(best_hit.normal);
+    } else {
+        rt__hit_to_world(best, ray, &best_hit);
+    }
     *hit = best_hit;
     return 1;
 }
 
-int rt__scene_occluded(const rt_scene *s, const rt_ray *ray)
+/* What a feeler keeps crossing one surface of `leaf`; 0 when opaque. */
+static rt_color crossing(const rt_object *leaf)
 {
+    return leaf->material.transparency;
+}
+
+
+int rt__scene_shadow(const rt_scene *s, const rt_ray *ray, rt__trace *tr, rt_color *light)
+{
+    rt_color keep = rt_color_make(1, 1, 1);
     size_t i;
     for (i = 0; i < s->object_count; i++) {
         const rt_object *o = s->objects[i];
-        rt_hitinfo hits[RT_MAX_SHAPE_HITS];
-        rt_ray g;
         if (!o->casts_shadow)
             continue;
-        g = rt__object_generic_ray(o, ray);
-        if (rt__shape_hit(o, &g, hits) > 0 && hits[0].t < 1)
-            return 1;
+        if (o->kind == RT_SHAPE_BOOLEAN) {
+            size_t n, k;
+            int inside;
+            if (!rt__object_collect(o, ray, tr, 0, &n, &inside))
+                continue;
+            for (k = 0; k < n && tr->hits[k].t < 1; k++) {
+                if (!s->has_transparency)
+                    return 1;
+                keep = rt_color_mul(keep, crossing(tr->hits[k].object));
+                if (is_black(keep))
+                    return 1;
+            }
+        } else {
+            rt_hitinfo hits[RT_MAX_SHAPE_HITS];
+            rt_ray g = rt__object_generic_ray(o, ray);
+            int n = rt__shape_hit(o, &g, hits), k;
+            for (k = 0; k < n && hits[k].t < 1; k++) {
+                if (!s->has_transparency)
+                    return 1;
+                keep = rt_color_mul(keep, crossing(o));
+                if (is_black(keep))
+                    return 1;
+            }
+        }
     }
+    *light = rt_color_mul(*light, keep);
     return 0;
 }
 
@@ -208,8 +270,20 @@ rt_status rt_scene_closest_hit(const rt_scene *scene, const rt_ray *ray,
         return RT_ERR_INVALID_ARGUMENT;
     if (!scene->committed)
         return RT_ERR_SCENE_NOT_COMMITTED;
-    *found = rt__scene_closest(scene, ray, hit);
-    return RT_OK;
+    rt__trace tr;
+    rt_hitinfo h;
+    rt_status st;
+    rt__trace_init(&tr);
+    *found = 0;
+    if (rt__scene_closest(scene, ray, &h, &tr)) {
+        *hit = h;
+        *found = 1;
+    }
+    st = tr.status;
+    rt__trace_release(&tr);
+    if (st != RT_OK)
+        *found = 0;
+    return st;
 }
 
 rt_status rt_scene_occluded(const rt_scene *scene, const rt_ray *ray, int *occluded)
@@ -218,6 +292,12 @@ rt_status rt_scene_occluded(const rt_scene *scene, const rt_ray *ray, int *occlu
         return RT_ERR_INVALID_ARGUMENT;
     if (!scene->committed)
         return RT_ERR_SCENE_NOT_COMMITTED;
-    *occluded = rt__scene_occluded(scene, ray);
-    return RT_OK;
+    rt__trace tr;
+    rt_status st;
+    rt_color light = rt_color_make(1, 1, 1);
+    rt__trace_init(&tr);
+    *occluded = rt__scene_shadow(scene, ray, &tr, &light) || is_black(light);
+    st = tr.status;
+    rt__trace_release(&tr);
+    return st;
 }

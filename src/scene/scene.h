@@ -13,12 +13,19 @@ struct rt_scene {
     rt_color background;
     int max_depth;         /* see rt_scene_set_trace_limits                 */
     double min_weight;
+    int has_transparency;  /* some material lets shadow feelers through     */
     int committed;
 };
 
 /* Closest hit at t > 0 as a world hit; returns 1 if found.  No argument
- * checks: the public wrappers and the renderer have done them. */
-RT_INTERNAL int rt__scene_closest(const rt_scene *s, const rt_ray *ray, rt_hitinfo *hit);
-/* 1 if some object is hit at 0 < t < 1. */
-RT_INTERNAL int rt__scene_occluded(const rt_scene *s, const rt_ray *ray);
+ * checks: the public wrappers and the renderer have done them.  An
+ * allocation failure (deep boolean objects) is recorded in tr->status. */
+RT_INTERNAL int rt__scene_closest(const rt_scene *s, const rt_ray *ray, rt_hitinfo *hit,
+                                  rt__trace *tr);
+/* Shadow feeler over 0 < t < 1: returns 1 when an opaque surface blocks it;
+ * otherwise multiplies *light by the transparency of every surface crossed
+ * (opaque shadows for opaque objects, filtered ones through glass) and
+ * returns 0. */
+RT_INTERNAL int rt__scene_shadow(const rt_scene *s, const rt_ray *ray, rt__trace *tr,
+                                 rt_color *light);
 #endif

@@ -1,60 +1,135 @@
-/* rt_shade: the Phong/Blinn model with shadow feelers (Hill & Kelley's shade()). */
+/* rt_shade: Hill & Kelley's shade(): emissive + ambient + per-light Lambert
+ * and Blinn–Phong with shadow feelers, then the reflected and refracted rays,
+ * recursively. */
 #include "rt/shade.h"
 #include "scene/scene.h"
 #include "shading/spawn.h"
 #include "shading/shade.h"
+#include "shading/optics.h"
 
-/* The local illumination at a world hit seen along `ray`. */
-static rt_color shade_hit(const rt_scene *s, const rt_ray *ray, const rt_hitinfo *hit)
+static double max_channel(rt_color c)
 {
-    const rt_material *mat = &hit->object->material;
+    return fmax(c.r, fmax(c.g, c.b));
+}
+
+/* The local illumination at world hit `h` (normal already facing the viewer
+ * v) seen along `ray`. */
+static rt_color shade_local(const rt_scene *s, const rt_ray *ray, const rt_hitinfo *h,
+                            rt_vec3 v, rt__trace *tr)
+{
+    const rt_material *mat = &h->object->material;
     rt_color c = rt_color_add(mat->emissive, rt_color_mul(s->ambient, mat->ambient));
-    rt_vec3 v = rt_vec3_normalize(rt_vec3_neg(ray->dir));
-    rt_hitinfo h = *hit;
     size_t i;
-
-    /* Shade the side the viewer sees (the inside of an open tube, the
-     * underside of a plane): turn the normal toward v. */
-    if (rt_vec3_dot(h.normal, v) < 0)
-        h.normal = rt_vec3_neg(h.normal);
-
     for (i = 0; i < s->light_count; i++) {
         const rt_light *L = &s->lights[i];
-        rt_vec3 to_light = rt_vec3_sub(L->position, h.point);
+        rt_vec3 to_light = rt_vec3_sub(L->position, h->point);
         rt_vec3 sdir = rt_vec3_normalize(to_light);
-        double lambert = rt_vec3_dot(h.normal, sdir), phong;
+        double lambert = rt_vec3_dot(h->normal, sdir), phong;
+        rt_color light = L->color, term;
         rt_ray feeler;
-        rt_color term;
         if (!(lambert > 0))
             continue;            /* light behind the surface: no diffuse, no specular */
-        feeler.start = rt__spawn_origin(ray, &h, to_light);
+        feeler.start = rt__spawn_origin(ray, h, to_light);
         feeler.dir = rt_vec3_sub(L->position, feeler.start);
-        if (rt__scene_occluded(s, &feeler))
+        if (rt__scene_shadow(s, &feeler, tr, &light))
             continue;
         term = rt_color_scale(mat->diffuse, lambert);
-        phong = rt_vec3_dot(h.normal, rt_vec3_normalize(rt_vec3_add(sdir, v)));
+        phong = rt_vec3_dot(h->normal, rt_vec3_normalize(rt_vec3_add(sdir, v)));
         if (phong > 0)
             term = rt_color_add(term, rt_color_scale(mat->specular, pow(phong, mat->shininess)));
-        c = rt_color_add(c, rt_color_mul(L->color, term));
+        c = rt_color_add(c, rt_color_mul(light, term));
     }
-    /* Reflected and refracted contributions are added here (issue 4). */
     return c;
 }
 
-rt_color rt__shade(const rt_scene *s, const rt_ray *ray)
+rt_color rt__trace_ray(const rt_scene *s, const rt_ray *ray, const rt__path *path, rt__trace *tr)
 {
-    rt_hitinfo hit;
-    if (!rt__scene_closest(s, ray, &hit))
+    rt_hitinfo h;
+    const rt_material *mat;
+    rt_vec3 d, v;
+    rt_color c, kr, kt;
+    int entering;
+
+    if (!rt__scene_closest(s, ray, &h, tr))
         return s->background;
-    return shade_hit(s, ray, &hit);
+    mat = &h.object->material;
+    d = rt_vec3_normalize(ray->dir);
+    v = rt_vec3_neg(d);
+    entering = h.is_entering;
+    /* Shade the side the viewer sees (the inside of an open tube, the
+     * underside of a plane, glass from within): turn the normal toward v. */
+    if (rt_vec3_dot(h.normal, v) < 0)
+        h.normal = rt_vec3_neg(h.normal);
+    c = shade_local(s, ray, &h, v, tr);
+
+    if (path->depth >= s->max_depth)
+        return c;
+    kr = mat->reflectivity;
+    kt = mat->transparency;
+    if (max_channel(kr) <= 0 && max_channel(kt) <= 0)
+        return c;               /* opaque, matte: no secondary rays at all */
+
+    {
+        rt__path next = *path;
+        rt_vec3 t_dir = v;
+        int tir = 0;
+        double cos_i = rt_vec3_dot(h.normal, v);
+        if (max_channel(kt) > 0) {
+            double n1, n2;
+            rt__path_media(path, entering, mat->ior, &n1, &n2);
+            tir = !rt__refract(d, h.normal, n1 / n2, &t_dir);
+            if (tir) {
+                kr = rt_color_add(kr, kt);     /* all the energy is reflected */
+                kt = rt_color_make(0, 0, 0);
+            } else if (mat->fresnel) {
+                double R = rt__schlick(n1, n2, cos_i, -rt_vec3_dot(h.normal, t_dir));
+                kr = rt_color_add(kr, rt_color_scale(kt, R));
+                kt = rt_color_scale(kt, 1 - R);
+            }
+        }
+        next.depth = path->depth + 1;
+        if (max_channel(kr) * path->weight >= s->min_weight) {
+            rt_ray r;
+            r.dir = rt__reflect(d, h.normal);
+            r.start = rt__spawn_origin(ray, &h, r.dir);
+            next.weight = path->weight * max_channel(kr);
+            next.ior_here = path->ior_here;
+            next.ior_outside = path->ior_outside;
+            c = rt_color_add(c, rt_color_mul(kr, rt__trace_ray(s, &r, &next, tr)));
+        }
+        if (max_channel(kt) * path->weight >= s->min_weight) {
+            rt_ray r;
+            r.dir = t_dir;
+            r.start = rt__spawn_origin(ray, &h, r.dir);
+            next.weight = path->weight * max_channel(kt);
+            rt__path_cross(path, entering, mat->ior, &next);
+            c = rt_color_add(c, rt_color_mul(kt, rt__trace_ray(s, &r, &next, tr)));
+        }
+    }
+    return c;
+}
+
+rt_color rt__shade(const rt_scene *s, const rt_ray *ray, rt__trace *tr)
+{
+    rt__path primary;
+    rt__path_init(&primary);
+    return rt__trace_ray(s, ray, &primary, tr);
 }
 
 rt_status rt_shade(const rt_scene *scene, const rt_ray *ray, rt_color *out)
 {
+    rt__trace tr;
+    rt_color c;
+    rt_status st;
     if (scene == NULL || ray == NULL || out == NULL)
         return RT_ERR_INVALID_ARGUMENT;
     if (!scene->committed)
         return RT_ERR_SCENE_NOT_COMMITTED;
-    *out = rt__shade(scene, ray);
-    return RT_OK;
+    rt__trace_init(&tr);
+    c = rt__shade(scene, ray, &tr);
+    st = tr.status;
+    rt__trace_release(&tr);
+    if (st == RT_OK)
+        *out = c;
+    return st;
 }

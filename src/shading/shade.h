@@ -1,6 +1,10 @@
 #ifndef RT_SHADING_SHADE_H
 #define RT_SHADING_SHADE_H
 #include "scene/scene.h"
-/* rt_shade without argument checks, for the renderer. */
-RT_INTERNAL rt_color rt__shade(const rt_scene *s, const rt_ray *ray);
+#include "shading/optics.h"
+/* rt_shade without argument checks, for the renderer: a primary ray. */
+RT_INTERNAL rt_color rt__shade(const rt_scene *s, const rt_ray *ray, rt__trace *tr);
+/* The colour along a ray of the ray tree described by `path`. */
+RT_INTERNAL rt_color rt__trace_ray(const rt_scene *s, const rt_ray *ray,
+                                   const rt__path *path, rt__trace *tr);
 #endif

@@ -151,7 +151,7 @@ int rt_tapered_cylinder_hit(double s, unsigned flags, const rt_ray *ray,
         }
         q = -(B + (B >= 0 ? sqrt(disc) : -sqrt(disc)));
         if (q == 0) {
-            r1 = r2 = 0;               /* B = disc = 0: apex/tangent at P */
+            r1 = r2 = 0;               /* B = disc = 0: apex/tangent at S */
         } else {
             r1 = q / A;
             r2 = C / q;

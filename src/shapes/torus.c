@@ -37,17 +37,22 @@
  * root lying on an interval end.  Beyond the exact ends F > 0, so widening
  * can add no root and the ends keep the sign "outside". */
 #define TORUS_SLACK (16.0 * DBL_EPSILON)
-/* Newton (on F' and on F) stops once a step moves u by no more than this:
- * a few ulps of |u| <= 2; with quadratic convergence the next step would
- * change nothing, beyond that the iterates only jitter in rounding noise. */
+/* Halley's iteration (on F' and on F) converges cubically: once a step is
+ * below this, the next iterate is accurate to ~C·step³ (far below an ulp)
+ * and is returned without another evaluation.  The last bits of a root come
+ * from the polish on G in any case; a critical point needs far less than
+ * full precision (an error δ changes G there by only ~δ²). */
+#define TORUS_STEP_STOP 1e-9
+/* Steps below this (a few ulps of |u| <= 2) end the iteration on G (used
+ * near tangency, where convergence may be only linear). */
 #define TORUS_STEP_TOL (4.0 * DBL_EPSILON)
 /* Rounding-error bound of F(u) evaluated by Horner from rounded
  * coefficients, per unit of the sum of the magnitudes of its terms: eight
  * roundings in Horner, a few in forming p, q, s, times a margin of two. */
 #define TORUS_EVAL_ERR (16.0 * DBL_EPSILON)
-/* Backstop on the Newton/bisection iterations.  Bisection alone would shrink
- * a bracket of length <= 4 below TORUS_STEP_TOL in 54 steps. */
-#define TORUS_MAX_ITER 64
+/* Backstop on the iterations.  Every other step at worst bisects: 2 × 54
+ * bisections shrink a bracket of length <= 4 below TORUS_STEP_TOL. */
+#define TORUS_MAX_ITER 110
 
 /* The depressed quartic in u and what is needed to evaluate G on the same
  * line P0 + d u. */
@@ -65,20 +70,119 @@ static double tube_g(double x, double y, double z, double r)
     return (rho - 1.0) * (rho - 1.0) + (z - r) * (z + r);
 }
 
-static double quartic(const torus_line *L, double u, double *df, double *eb)
+/* F(u), F'(u), F''(u) and the rounding-error bound of F(u). */
+static double quartic(const torus_line *L, double u, double *d1, double *d2,
+                      double *eb)
 {
-    double u2 = u * u, au = fabs(u);
-    *df = (4.0 * u2 + 2.0 * L->p) * u + L->q;
-    *eb = TORUS_EVAL_ERR * ((u2 + L->pm) * u2 + L->qm * au + L->sm);
+    double u2 = u * u;
+    *d1 = (4.0 * u2 + 2.0 * L->p) * u + L->q;
+    *d2 = 12.0 * u2 + 2.0 * L->p;
+    *eb = TORUS_EVAL_ERR * ((u2 + L->pm) * u2 + (L->qm * fabs(u) + L->sm));
     return (u2 + L->p) * u2 + (L->q * u + L->s);
 }
 
-/* Sign of the torus function at P0 + d u (+1 outside, −1 inside, 0 on). */
-static int sign_at(const torus_line *L, double u, double *f)
+/* The fallback when the Halley/Newton iterate `xn` left the bracket [a, b]
+ * (values fa, fb there): the secant through the ends (it rescues a root
+ * sitting next to an end, where bisection would crawl); bisection when that
+ * fails too or was already used on the previous step. */
+static double fallback_iterate(double xn, double a, double b, double fa,
+                               double fb, int *fell)
 {
-    double df, eb;
-    double g;
-    *f = quartic(L, u, &df, &eb);
+    if (xn >= a && xn <= b) {    /* closed: a converged x may sit on an end */
+        *fell = 0;
+        return xn;
+    }
+    if (!*fell) {
+        *fell = 1;
+        xn = a + (b - a) * (fa / (fa - fb));
+        if (xn > a && xn < b)
+            return xn;
+    }
+    *fell = 0;
+    return 0.5 * (a + b);
+}
+
+/* First guess in [a, b] for a root of a function f with f'(e) = 0 at an end
+ * e flagged in crit_a / crit_b: the root of the local quadratic model
+ * f(e) + f''(e) (x − e)² / 2 from the end with the smaller |f| (excellent on
+ * thin tori, where F ≈ 4 G is nearly quadratic across the tube); otherwise
+ * regula falsi; the midpoint as a last resort.  f2a, f2b: f'' at the ends. */
+static double first_guess(double a, double b, double fa, double fb,
+                          double f2a, double f2b, int crit_a, int crit_b)
+{
+    double x = 0.5 * (a + b);
+    if (crit_a && (!crit_b || fabs(fa) <= fabs(fb))) {
+        double w = -2.0 * fa / f2a;
+        if (w > 0.0)
+            x = a + sqrt(w);
+    } else if (crit_b) {
+        double w = -2.0 * fb / f2b;
+        if (w > 0.0)
+            x = b - sqrt(w);
+    }
+    if (!(x > a && x < b))
+        x = a + (b - a) * (fa / (fa - fb));
+    if (!(x > a && x < b))
+        x = 0.5 * (a + b);
+    return x;
+}
+
+/* A root of F'(u) = 4u³ + 2pu + q in [a, b], F' of sign sa at a; fa, fb the
+ * values of F' there; crit_a/b: the end is a root of F''.  Halley. */
+static double crit_refine(const torus_line *L, double a, double b, int sa,
+                          double fa, double fb, int crit_a, int crit_b)
+{
+    double x = first_guess(a, b, fa, fb, 24.0 * a, 24.0 * b, crit_a, crit_b);
+    int fell = 0;
+    for (int it = 0; it < TORUS_MAX_ITER; it++) {
+        double x2 = x * x;
+        double f = (4.0 * x2 + 2.0 * L->p) * x + L->q;
+        double f1 = 12.0 * x2 + 2.0 * L->p;
+        double f2 = 24.0 * x;
+        double xn;
+        if (f == 0.0)
+            return x;
+        if ((f > 0) == (sa > 0)) { a = x; fa = f; } else { b = x; fb = f; }
+        xn = fallback_iterate(x - 2.0 * f * f1 / (2.0 * f1 * f1 - f * f2),
+                              a, b, fa, fb, &fell);
+        if (fabs(xn - x) <= TORUS_STEP_STOP)
+            return xn;
+        x = xn;
+    }
+    return x;
+}
+
+/* The root of F in [a, b] where the torus function has sign sa at a and −sa
+ * at b; fa, fb the computed F there (F is outside its rounding noise at
+ * both); crit_a/b: the end is a critical point of F.  Halley. */
+static double root_refine(const torus_line *L, double a, double b, int sa,
+                          double fa, double fb, int crit_a, int crit_b)
+{
+    double x = first_guess(a, b, fa, fb, 12.0 * a * a + 2.0 * L->p,
+                           12.0 * b * b + 2.0 * L->p, crit_a, crit_b);
+    int fell = 0;
+    for (int it = 0; it < TORUS_MAX_ITER; it++) {
+        double f1, f2, eb, xn;
+        double f = quartic(L, x, &f1, &f2, &eb);
+        if (fabs(f) <= eb)      /* in F's rounding noise: G polishes later */
+            return x;
+        if ((f > 0) == (sa > 0)) { a = x; fa = f; } else { b = x; fb = f; }
+        xn = fallback_iterate(x - 2.0 * f * f1 / (2.0 * f1 * f1 - f * f2),
+                              a, b, fa, fb, &fell);
+        if (fabs(xn - x) <= TORUS_STEP_STOP)
+            return xn;
+        x = xn;
+    }
+    return x;
+}
+
+/* Sign of the torus function at P0 + d u (+1 outside, −1 inside, 0 on);
+ * *f = F(u); *noisy = 1 when F was inside its error bound and G decided. */
+static int sign_at(const torus_line *L, double u, double *f, int *noisy)
+{
+    double d1, d2, eb, g;
+    *f = quartic(L, u, &d1, &d2, &eb);
+    *noisy = !(fabs(*f) > eb);
     if (*f > eb)
         return 1;
     if (*f < -eb)
@@ -88,76 +192,29 @@ static int sign_at(const torus_line *L, double u, double *f)
     return g > 0 ? 1 : g < 0 ? -1 : 0;
 }
 
-/* The root of F'(u) = 4u³ + 2pu + q in [a, b], F'(a) of sign sa; fa, fb the
- * values of F' there.  An end that is a root of F'' (crit_a, crit_b) gives the
- * first guess from F''s local quadratic model, as in root_refine below. */
-static double crit_refine(const torus_line *L, double a, double b, int sa,
-                          double fa, double fb, int crit_a, int crit_b)
+/* The root of G(P0 + d u) in [a, b], G of sign sa at a: safeguarded Newton
+ * on the accurate tube function, for brackets with an end where F is lost
+ * in its rounding noise (near-tangent rays, roots next to a culling end).
+ * Starts from the end `start`, next to which the root is expected. */
+static double g_refine(const torus_line *L, double a, double b, int sa,
+                       double start)
 {
-    double x = 0.5 * (a + b);
-    if (crit_a && (!crit_b || fabs(fa) <= fabs(fb))) {
-        double w = -2.0 * fa / (24.0 * a);
-        if (w > 0.0)
-            x = a + sqrt(w);
-    } else if (crit_b) {
-        double w = -2.0 * fb / (24.0 * b);
-        if (w > 0.0)
-            x = b - sqrt(w);
-    }
-    if (!(x > a && x < b))
-        x = a + (b - a) * (fa / (fa - fb));
-    if (!(x > a && x < b))
-        x = 0.5 * (a + b);
+    double x = start, ga = 0.0, gb = 0.0;
     for (int it = 0; it < TORUS_MAX_ITER; it++) {
-        double x2 = x * x;
-        double f = (4.0 * x2 + 2.0 * L->p) * x + L->q;
-        double df = 12.0 * x2 + 2.0 * L->p;
+        double px = L->P0.x + L->d.x * x, py = L->P0.y + L->d.y * x;
+        double pz = L->P0.z + L->d.z * x;
+        double rho = sqrt(px * px + py * py);
+        double g = (rho - 1.0) * (rho - 1.0) + (pz - L->r) * (pz + L->r);
+        double dg = 2.0 * ((1.0 - 1.0 / rho) * (px * L->d.x + py * L->d.y)
+                           + pz * L->d.z);
         double xn;
-        if (f == 0.0)
+        int fell = 1;           /* no trusted values at the ends: no secant */
+        if (g == 0.0)
             return x;
-        if ((f > 0) == (sa > 0)) a = x; else b = x;
-        xn = x - f / df;
-        if (!(xn > a && xn < b))
-            xn = 0.5 * (a + b);
-        if (fabs(xn - x) <= TORUS_STEP_TOL)
-            return xn;
-        x = xn;
-    }
-    return x;
-}
-
-/* The root of F in [a, b] where the torus function has sign sa at a and −sa
- * at b; fa, fb the computed F there.  `crit_a`/`crit_b` say whether the end
- * is a critical point of F (F' = 0): from such an end the first guess is the
- * root of F's local quadratic model F(e) + F''(e) (x − e)² / 2, which is very
- * good on thin tori (F ≈ 4 G near the tube and G is nearly quadratic there)
- * and fine elsewhere; otherwise regula falsi; the midpoint as a last resort. */
-static double root_refine(const torus_line *L, double a, double b, int sa,
-                          double fa, double fb, int crit_a, int crit_b)
-{
-    double x = a + (b - a) * (fa / (fa - fb));
-    if (crit_a && (!crit_b || fabs(fa) <= fabs(fb))) {
-        double w = -2.0 * fa / (12.0 * a * a + 2.0 * L->p);
-        if (w > 0.0)
-            x = a + sqrt(w);
-    } else if (crit_b) {
-        double w = -2.0 * fb / (12.0 * b * b + 2.0 * L->p);
-        if (w > 0.0)
-            x = b - sqrt(w);
-    }
-    if (!(x > a && x < b))
-        x = a + (b - a) * (fa / (fa - fb));
-    if (!(x > a && x < b))
-        x = 0.5 * (a + b);
-    for (int it = 0; it < TORUS_MAX_ITER; it++) {
-        double df, eb, xn;
-        double f = quartic(L, x, &df, &eb);
-        if (fabs(f) <= eb)      /* in F's rounding noise: G polishes later */
-            return x;
-        if ((f > 0) == (sa > 0)) a = x; else b = x;
-        xn = x - f / df;
-        if (!(xn > a && xn < b))
-            xn = 0.5 * (a + b);
+        if (x > a && x < b) {
+            if ((g > 0) == (sa > 0)) { a = x; ga = g; } else { b = x; gb = g; }
+        }
+        xn = fallback_iterate(x - g / dg, a, b, ga, gb, &fell);
         if (fabs(xn - x) <= TORUS_STEP_TOL)
             return xn;
         x = xn;
@@ -170,25 +227,36 @@ int rt_torus_hit(double r, const rt_ray *ray, rt_hitinfo hits[RT_TORUS_MAX_HITS]
     const rt_vec3 S = ray->start, c = ray->dir;
     torus_line L;
     rt_vec3 d, P0;
-    double m, len, inv, cl, t0, e, D2, D, R, h, lo, hi, u_start;
+    double len2, inv, icl, t0, e, D2, D, R, h, lo, hi, u_start;
     double A, B, C, rhoc, q0, G0;
     double pts[6], val[6];
-    int sgn[6], np, n = 0, lo_is_start = 0;
+    int sgn[6], noisy[6], np, n = 0, lo_is_start = 0;
 
     if (!(r > 0.0 && r < 1.0))
         return 0;
     if (!rt_vec3_is_finite(S) || !rt_vec3_is_finite(c))
         return 0;
 
-    /* 1. unit direction (scaled first so that |c|² cannot overflow) */
-    m = fmax(fabs(c.x), fmax(fabs(c.y), fabs(c.z)));
-    if (!(m > 0.0))
-        return 0;
-    d = rt_vec3_make(c.x / m, c.y / m, c.z / m);
-    len = rt_vec3_length(d);              /* in [1, sqrt 3] */
-    cl = m * len;                         /* |c| */
-    inv = 1.0 / len;
-    d = rt_vec3_scale(d, inv);
+    /* 1. unit direction; |c|² is rescaled by a power of two first when it
+     * would overflow or lose precision to underflow */
+    len2 = rt_vec3_dot(c, c);
+    if (len2 >= DBL_MIN && len2 <= DBL_MAX) {
+        inv = 1.0 / sqrt(len2);
+        icl = inv;                        /* 1 / |c| */
+        d = rt_vec3_scale(c, inv);
+    } else {
+        int ex;
+        rt_vec3 cs;
+        double m = fmax(fabs(c.x), fmax(fabs(c.y), fabs(c.z)));
+        if (!(m > 0.0))
+            return 0;
+        (void)frexp(m, &ex);
+        cs = rt_vec3_make(ldexp(c.x, -ex), ldexp(c.y, -ex), ldexp(c.z, -ex));
+        len2 = rt_vec3_dot(cs, cs);       /* in [1/4, 3] */
+        inv = 1.0 / sqrt(len2);
+        icl = ldexp(inv, -ex);
+        d = rt_vec3_scale(cs, inv);
+    }
     /* closest approach to the centre, one correction step for P0 ⟂ d */
     t0 = -rt_vec3_dot(S, d);
     P0 = rt_vec3_add_scaled(S, d, t0);
@@ -211,8 +279,9 @@ int rt_torus_hit(double r, const rt_ray *ray, rt_hitinfo hits[RT_TORUS_MAX_HITS]
         lo_is_start = 1;
     }
     if (d.z != 0.0) {
-        double za = (-(r + TORUS_SLACK) - P0.z) / d.z;
-        double zb = ((r + TORUS_SLACK) - P0.z) / d.z;
+        double idz = 1.0 / d.z;
+        double za = (-(r + TORUS_SLACK) - P0.z) * idz;
+        double zb = ((r + TORUS_SLACK) - P0.z) * idz;
         if (za > zb) { double tmp = za; za = zb; zb = tmp; }
         if (za > lo) { lo = za; lo_is_start = 0; }
         if (zb < hi) hi = zb;
@@ -270,11 +339,13 @@ int rt_torus_hit(double r, const rt_ray *ray, rt_hitinfo hits[RT_TORUS_MAX_HITS]
     /* 3b. signs at the points.  The ends of [lo, hi] are outside the torus,
      * except lo when it is the ray's start: then ask G at S itself. */
     for (int i = 1; i < np - 1; i++)
-        sgn[i] = sign_at(&L, pts[i], &val[i]);
+        sgn[i] = sign_at(&L, pts[i], &val[i], &noisy[i]);
     {
-        double df, eb;
-        val[0] = quartic(&L, pts[0], &df, &eb);
-        val[np - 1] = quartic(&L, pts[np - 1], &df, &eb);
+        double d1, d2, eb;
+        val[0] = quartic(&L, pts[0], &d1, &d2, &eb);
+        noisy[0] = !(fabs(val[0]) > eb);
+        val[np - 1] = quartic(&L, pts[np - 1], &d1, &d2, &eb);
+        noisy[np - 1] = !(fabs(val[np - 1]) > eb);
     }
     sgn[np - 1] = 1;
     if (lo_is_start) {
@@ -299,35 +370,37 @@ int rt_torus_hit(double r, const rt_ray *ray, rt_hitinfo hits[RT_TORUS_MAX_HITS]
                     last = i;
                 continue;
             }
-            u = root_refine(&L, pts[last], pts[i], sgn[last], val[last], val[i],
-                            last > 0, i < np - 1);
-            /* 5. polish on G along the original ray */
-            t = (t0 + u) / cl;
-            ta = (t0 + pts[last]) / cl;
-            tb = (t0 + pts[i]) / cl;
+            if (noisy[last] || noisy[i])
+                u = g_refine(&L, pts[last], pts[i], sgn[last],
+                             noisy[last] ? pts[last] : pts[i]);
+            else
+                u = root_refine(&L, pts[last], pts[i], sgn[last], val[last],
+                                val[i], last > 0, i < np - 1);
+            /* 5. polish on G along the original ray (one Newton step; kept
+             * only if it stays inside the bracket) */
+            t = (t0 + u) * icl;
+            ta = (t0 + pts[last]) * icl;
+            tb = (t0 + pts[i]) * icl;
             {
                 double x = S.x + c.x * t, y = S.y + c.y * t, z = S.z + c.z * t;
                 double rho = sqrt(x * x + y * y);
-                if (rho > 0.0) {
-                    double k = 1.0 - 1.0 / rho;
-                    double g = (rho - 1.0) * (rho - 1.0) + (z - r) * (z + r);
-                    double dg = 2.0 * (k * (x * c.x + y * c.y) + z * c.z);
-                    double tn = t - g / dg;
-                    if (tn >= ta && tn <= tb)
-                        t = tn;
+                double k = 1.0 - 1.0 / rho;   /* rho > 0: the axis is far from the tube */
+                double g = (rho - 1.0) * (rho - 1.0) + (z - r) * (z + r);
+                double dg = 2.0 * (k * (x * c.x + y * c.y) + z * c.z);
+                double tn = t - g / dg;
+                if (tn >= ta && tn <= tb)
+                    t = tn;
+                if (t > 0.0) {
+                    /* the outward normal ∇G/2 = ((1 − 1/ρ) x, (1 − 1/ρ) y, z),
+                     * from the point before the (sub-ulp-of-r) polish step */
+                    rt_hitinfo *hp = &hits[n++];
+                    hp->t = t;
+                    hp->is_entering = sgn[i] < 0;
+                    hp->surface = 0;
+                    hp->object = NULL;
+                    hp->point = rt_ray_at(ray, t);
+                    hp->normal = rt_vec3_make(k * x, k * y, z);
                 }
-            }
-            if (t > 0.0) {
-                rt_hitinfo *hp = &hits[n++];
-                rt_vec3 pt = rt_ray_at(ray, t);
-                double rho = sqrt(pt.x * pt.x + pt.y * pt.y);
-                double k = 1.0 - 1.0 / rho;
-                hp->t = t;
-                hp->is_entering = sgn[i] < 0;
-                hp->surface = 0;
-                hp->object = NULL;
-                hp->point = pt;
-                hp->normal = rt_vec3_make(k * pt.x, k * pt.y, pt.z);
             }
             last = i;
         }

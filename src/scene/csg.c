@@ -1,0 +1,162 @@
+/* Boolean (CSG) objects: hit lists merged by inside/outside bookkeeping. */
+#include <float.h>
+#include <string.h>
+#include "scene/object.h"
+
+/*
+ * Coincident surfaces (a cube minus an equal cube, a cylinder cut flush with
+ * a face) give hits whose times differ only by rounding: the operands reach
+ * the same surface through different transforms and solvers, each a few ulps
+ * off.  Events closer than RT_CSG_TIE_REL · |t| are one event: all their
+ * inside/outside changes are applied together and at most one hit comes out,
+ * so equal faces cancel instead of speckling.  64 ulps covers the solvers'
+ * error (≤ 4 ulps on well-conditioned hits) plus a few affine maps' rounding.
+ */
+#define RT_CSG_TIE_REL (64 * DBL_EPSILON)
+
+static int has_inside(const rt_object *o)
+{
+    switch (o->kind) {
+    case RT_SHAPE_SQUARE:
+    case RT_SHAPE_DISK:
+        return 0;
+    case RT_SHAPE_TAPERED_CYLINDER:
+        return o->flags == 0;
+    default:
+        return 1;
+    }
+}
+
+rt_status rt_object_create_csg(rt_csg_op op, rt_object *a, rt_object *b, rt_object **out)
+{
+    rt_object *o;
+    if (a == NULL || b == NULL || out == NULL || a == b)
+        return RT_ERR_INVALID_ARGUMENT;
+    if (op != RT_CSG_UNION && op != RT_CSG_INTERSECTION && op != RT_CSG_DIFFERENCE)
+        return RT_ERR_INVALID_ARGUMENT;
+    if (!has_inside(a) || !has_inside(b))
+        return RT_ERR_INVALID_ARGUMENT;
+    if (a->owned || b->owned)
+        return RT_ERR_ALREADY_OWNED;
+    o = rt__malloc(sizeof *o);
+    if (o == NULL)
+        return RT_ERR_OUT_OF_MEMORY;
+    memset(o, 0, sizeof *o);
+    o->kind = RT_SHAPE_BOOLEAN;
+    o->casts_shadow = 1;
+    o->ctm = rt_mat4_identity();
+    o->inv = o->ctm;
+    rt_material_init(&o->material);
+    o->op = op;
+    o->a = a;
+    o->b = b;
+    a->owned = b->owned = 1;
+    a->frozen = b->frozen = 1;   /* operands change only through the whole */
+    *out = o;
+    return RT_OK;
+}
+
+static int combine(rt_csg_op op, int in_a, int in_b)
+{
+    switch (op) {
+    case RT_CSG_UNION:        return in_a || in_b;
+    case RT_CSG_INTERSECTION: return in_a && in_b;
+    default:                  return in_a && !in_b;
+    }
+}
+
+/*
+ * Merges a = h[ia .. ia+na) and b = h[ib .. ib+nb) into h[out ..), returning
+ * the count.  `in_a`, `in_b`: whether the ray starts inside each operand.
+ * Ties (see RT_CSG_TIE_REL) are resolved by a fixed rule: the state change
+ * of the whole group decides whether a hit is emitted; the hit is the first
+ * event of the group that alone would make the same change (else the last).
+ */
+static size_t merge(rt_csg_op op, rt_hitinfo *h, size_t ia, size_t na, size_t ib, size_t nb,
+                    size_t out, int in_a, int in_b)
+{
+    size_t i = 0, j = 0, m = 0;
+    int res = combine(op, in_a, in_b);
+    while (i < na || j < nb) {
+        /* the group starts at the earliest pending event */
+        double t0 = (j >= nb || (i < na && h[ia + i].t <= h[ib + j].t)) ? h[ia + i].t : h[ib + j].t;
+        double tol = RT_CSG_TIE_REL * fabs(t0);
+        int pre_a = in_a, pre_b = in_b, after;
+        size_t gi = i, gj = j, chosen = 0;
+        int chosen_from_b = -1;
+        for (;;) {
+            int take_a = i < na && h[ia + i].t - t0 <= tol;
+            int take_b = j < nb && h[ib + j].t - t0 <= tol;
+            if (!take_a && !take_b)
+                break;
+            if (take_a && take_b)
+                take_a = h[ia + i].t <= h[ib + j].t;
+            if (take_a) in_a = h[ia + i++].is_entering;
+            else        in_b = h[ib + j++].is_entering;
+        }
+        after = combine(op, in_a, in_b);
+        if (after != res) {
+            /* pick the responsible event: first in the group (in list
+             * order, a before b) whose change alone gives `after` */
+            size_t k;
+            for (k = gi; k < i && chosen_from_b < 0; k++)
+                if (combine(op, h[ia + k].is_entering, pre_b) == after) {
+                    chosen = ia + k;
+                    chosen_from_b = 0;
+                }
+            for (k = gj; k < j && chosen_from_b < 0; k++)
+                if (combine(op, pre_a, h[ib + k].is_entering) == after) {
+                    chosen = ib + k;
+                    chosen_from_b = 1;
+                }
+            if (chosen_from_b < 0) {
+                chosen_from_b = j > gj;
+                chosen = chosen_from_b ? ib + j - 1 : ia + i - 1;
+            }
+            h[out + m] = h[chosen];
+            h[out + m].is_entering = after;
+            if (op == RT_CSG_DIFFERENCE && chosen_from_b)
+                h[out + m].normal = rt_vec3_neg(h[out + m].normal);
+            m++;
+        }
+        res = after;
+    }
+    return m;
+}
+
+int rt__object_collect(const rt_object *o, const rt_ray *ray, rt__trace *tr,
+                       size_t base, size_t *count, int *inside)
+{
+    rt_ray local = rt__object_generic_ray(o, ray);
+    size_t na, nb, m, k;
+    int in_a, in_b;
+    if (o->kind != RT_SHAPE_BOOLEAN) {
+        rt_hitinfo tmp[RT_MAX_SHAPE_HITS];
+        int n = rt__shape_hit(o, &local, tmp), i;
+        if (!rt__trace_reserve(tr, base + (size_t)n))
+            return 0;
+        for (i = 0; i < n; i++) {
+            tmp[i].normal = rt_mat4_transform_transposed(&o->inv, tmp[i].normal);
+            tmp[i].object = o;
+            tr->hits[base + (size_t)i] = tmp[i];
+        }
+        *count = (size_t)n;
+        /* with no crossing the ray is wholly inside or outside: only the
+         * plane's half-space is unbounded enough to contain a whole ray */
+        *inside = n > 0 ? !tmp[0].is_entering : (o->kind == RT_SHAPE_PLANE && local.start.z < 0);
+        return 1;
+    }
+    if (!rt__object_collect(o->a, &local, tr, base, &na, &in_a) ||
+        !rt__object_collect(o->b, &local, tr, base + na, &nb, &in_b) ||
+        !rt__trace_reserve(tr, base + 2 * (na + nb)))
+        return 0;
+    m = merge(o->op, tr->hits, base, na, base + na, nb, base + na + nb, in_a, in_b);
+    for (k = 0; k < m; k++) {
+        rt_hitinfo *h = &tr->hits[base + k];
+        *h = tr->hits[base + na + nb + k];
+        h->normal = rt_mat4_transform_transposed(&o->inv, h->normal);
+    }
+    *count = m;
+    *inside = combine(o->op, in_a, in_b);
+    return 1;
+}
