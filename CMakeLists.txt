@@ -10,6 +10,7 @@ option(RT_BUILD_BENCH    "Build the benchmarks" ON)
 option(RT_WERROR         "Treat warnings as errors" OFF)
 option(RT_SANITIZE       "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
 option(RT_WITH_PNG       "Write PNG through libpng when it is found" ON)
+option(RT_BUILD_SDL      "Build the scene-file library rtrace_sdl and rt-render" ON)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -108,7 +109,7 @@ set(RT_INSTALL_TARGETS rtrace rtrace_static rtrace_image rtrace_image_static)
 
 # ---- scene files: the POV-Ray SDL subset, outside the core (file I/O) -------
 file(GLOB RT_SDL_SOURCES CONFIGURE_DEPENDS src/sdl/*.c)
-if(RT_SDL_SOURCES)
+if(RT_BUILD_SDL AND RT_SDL_SOURCES)
   rt_add_library(rtrace_sdl SOURCES ${RT_SDL_SOURCES})
   target_link_libraries(rtrace_sdl PUBLIC rtrace)
   target_link_libraries(rtrace_sdl_static PUBLIC rtrace_static)

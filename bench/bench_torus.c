@@ -21,7 +21,10 @@
  * below max(MATCH_TOL, 64 × its condition × ulp) (a root of a grazing ray
  * is only defined to that accuracy by the double input); everything else is
  * a miss or a false root.  "cond-ulps" is the max error divided by that
- * condition × ulp: how many ulps of the input's own uncertainty.
+ * condition × ulp: how many ulps of the input's own uncertainty.  "ill"
+ * counts (apart) the misses/false roots on grazing rays with k >= 13 and on
+ * reference roots closer to a neighbour than their own uncertainty (numerical
+ * touches).
  */
 #define _POSIX_C_SOURCE 199309L
 #include <float.h>
@@ -323,10 +326,16 @@ static void score(tally *T, const ray_case *k, const long double *ref, int nref,
                   const double *got, int ngot)
 {
     int used[4] = {0, 0, 0, 0};
-    int illcond = k->grazing_k >= 13;
+    int illcond0 = k->grazing_k >= 13;
     T->rays++;
     T->roots += nref;
     for (int i = 0; i < nref; i++) {
+        /* a root closer to its neighbour than its own uncertainty is a
+         * numerical touch: excluded like the k >= 13 grazing rays */
+        int illcond = illcond0;
+        for (int j = 0; j < nref; j++)
+            if (j != i && fabsl(ref[j] - ref[i]) / fabsl(ref[i]) <= 64 * root_condition(k, ref[i]))
+                illcond = 1;
         int best = -1;
         double bestrel = 1e300;
         for (int j = 0; j < ngot; j++) {
@@ -346,7 +355,7 @@ static void score(tally *T, const ray_case *k, const long double *ref, int nref,
         }
     }
     for (int j = 0; j < ngot; j++)
-        if (!used[j]) { if (illcond) T->false_illcond++; else T->falses++; }
+        if (!used[j]) { if (illcond0) T->false_illcond++; else T->falses++; }
 }
 
 int main(int argc, char **argv)
@@ -389,7 +398,7 @@ int main(int argc, char **argv)
             }
         }
         qsort(times, (size_t)nt, sizeof(double), cmp_double);
-        printf("%-22s %5ld %5ld | %4ld %4ld %8.1e (%5.1f) [k>=13: %ld/%ld] | %4ld/%-5ld %4ld/%-5ld | %6.1f\n",
+        printf("%-22s %5ld %5ld | %4ld %4ld %8.1e (%5.1f) [ill: %ld/%ld] | %4ld/%-5ld %4ld/%-5ld | %6.1f\n",
                FAM_NAME[fam], T.rays, T.roots, T.miss, T.falses, T.maxrel, T.maxcond,
                T.miss_illcond, T.false_illcond, T2.miss, T2.falses, T3.miss, T3.falses,
                times[nt / 2]);

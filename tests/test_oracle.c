@@ -23,9 +23,6 @@
  *
  * KNOWN FAILURES (reported, not asserted; see known_failures[] below), as
  * measured when this suite was written — the lead engineer decides:
- *   sphere/easy/ulps      49.6 ulps (bar 4): a ray starting 0.002 outside the
- *                         sphere; the near root t = 0.003 comes from
- *                         |S|^2 - 1 formed in plain double (cancellation).
  *   torus/easy/relerr     2.3e-11 (bar 1e-13), r = 1e-4
  *   torus/graze_axis/relerr 3.8e-8, torus/graze_rot/relerr 6.8e-9,
  *   torus/inside/relerr   7.7e-12, torus/top/relerr 7.0e-4 (near-4-fold root)
@@ -45,7 +42,6 @@
  * not asserted.  metric is one of: missed false surface entering order
  * ulps relerr. */
 static const char *const known_failures[] = {
-    "sphere/easy/ulps",
     "torus/easy/relerr",
     "torus/graze_axis/relerr",
     "torus/graze_rot/relerr",

@@ -15,6 +15,9 @@
  * start or direction give 0 hits and raise no floating-point exception
  * beyond the inexact/invalid flags NaN arithmetic sets.
  *
+ * Hit points on flat faces (disks, cube faces, plane/square/disk) are snapped
+ * exactly onto the face: e.g. a cube hit on the +x face has point.x == 1.
+ *
  * These routines are a stable part of the API: use them to test shapes or to
  * build your own objects.  They allocate nothing and are thread-safe.
  * The conventions are drawn in docs/shapes.md.
@@ -58,6 +61,9 @@ RT_API int rt_sphere_hit(const rt_ray *ray, rt_hitinfo hits[RT_SPHERE_MAX_HITS])
  * `flags` may contain RT_CYL_OPEN_BASE and/or RT_CYL_OPEN_CAP to leave that
  * disk out (an open tube: then a ray may enter through the side and leave
  * through the open end without a second hit).  Up to 2 hits.
+ * is_entering is 1 exactly when c·n < 0 (for the closed solid this is the
+ * usual inside/outside rule; for open tubes it says which side is hit).
+ * For the cone (s = 0) a hit at the apex is a side hit with normal +z.
  * s outside [0,1] or NaN gives 0 hits. */
 enum { RT_CYL_SIDE = 0, RT_CYL_BASE = 1, RT_CYL_CAP = 2 };
 #define RT_CYL_OPEN_BASE 1u

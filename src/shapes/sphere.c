@@ -1,6 +1,23 @@
 /* The generic unit sphere x² + y² + z² = 1. */
 #include "rt/shapes.h"
 
+/* S·S − 1 to a few ulps of the result even when S lies near the sphere and
+ * the difference cancels: the products are split exactly with fma and the
+ * sum is compensated (Ogita–Rump–Oishi Dot2).  Used only in that case. */
+static double norm2_minus_one_accurate(rt_vec3 S)
+{
+    double p[3] = {S.x * S.x, S.y * S.y, S.z * S.z};
+    double e = fma(S.x, S.x, -p[0]) + fma(S.y, S.y, -p[1]) + fma(S.z, S.z, -p[2]);
+    double s = -1.0;
+    int i;
+    for (i = 0; i < 3; i++) {       /* TwoSum(s, p[i]) */
+        double t = s + p[i], z = t - s;
+        e += (s - (t - z)) + (p[i] - z);
+        s = t;
+    }
+    return s + e;
+}
+
 /*
  * The textbook solves a t² + 2b t + c = 0 with the discriminant b² − ac, which
  * cancels catastrophically for far origins (b² ≈ ac) and for grazing rays.
@@ -27,6 +44,9 @@ int rt_sphere_hit(const rt_ray *ray, rt_hitinfo hits[RT_SPHERE_MAX_HITS])
     if (!(disc >= 0) || !isfinite(disc))
         return 0;
     cc = rt_vec3_dot(S, S) - 1.0;
+    /* below 1/2 the subtraction has cancelled bits away: redo it exactly */
+    if (fabs(cc) < 0.5)
+        cc = norm2_minus_one_accurate(S);
     q = b + (b >= 0 ? sqrt(disc) : -sqrt(disc));
     if (q == 0) {                      /* S at the centre-tangent point: b = disc = 0 */
         t0 = t1 = 0;

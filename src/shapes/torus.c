@@ -302,9 +302,13 @@ int rt_torus_hit(double r, const rt_ray *ray, rt_hitinfo hits[RT_TORUS_MAX_HITS]
     L.p = 2.0 * q0 - 4.0 * A;
     L.q = -8.0 * B;
     L.s = G0 * (q0 + 2.0 * rhoc);
+    /* magnitudes of the terms that were rounded in forming p, q and s (the
+     * error bound must cover the coefficients' own rounding, which for q and
+     * s can be far larger than |q|, |s| after cancellation) */
     L.pm = 2.0 * q0 + 4.0 * A;
-    L.qm = fabs(L.q);
-    L.sm = fabs(L.s) + 4.0 * (q0 * q0 + 4.0 * C) * DBL_EPSILON;
+    L.qm = 8.0 * (fabs(P0.x * d.x) + fabs(P0.y * d.y));
+    L.sm = fabs(L.s) + (q0 + 2.0 * rhoc) *
+           (4.0 * fabs(rhoc - 1.0) * rhoc + (fabs(P0.z) + r) * (fabs(P0.z) + r));
     L.P0 = P0;
     L.d = d;
     L.r = r;
