@@ -81,7 +81,18 @@ if(RT_LIBM)
   set(RT_MATH_LIB ${RT_LIBM})
   set(RT_MATH_LIB m)
 endif()
+option(RT_WITH_THREADS "Render with POSIX threads (rt_render_options.threads)" ON)
+if(RT_WITH_THREADS)
+  set(THREADS_PREFER_PTHREAD_FLAG ON)
+  find_package(Threads)
+endif()
 rt_add_library(rtrace SOURCES ${RT_CORE_SOURCES} PUBLIC_LIBS ${RT_MATH_LIB})
+if(RT_WITH_THREADS AND Threads_FOUND)
+  target_compile_definitions(rtrace_objects PRIVATE RT_HAVE_THREADS=1)
+  target_link_libraries(rtrace PRIVATE Threads::Threads)
+  # the static archive needs the thread library at the final link
+  target_link_libraries(rtrace_static PUBLIC Threads::Threads)
+endif()
 
 # ---- image files: outside the core (file I/O, optional libpng) --------------
 file(GLOB RT_IMAGE_SOURCES CONFIGURE_DEPENDS src/image/*.c)

@@ -160,6 +160,101 @@ static void render_bad_arguments_are_refused_and_buffer_untouched(void **state)
     rt_scene_destroy(s);
 }
 
+static int count_calls(const rt_progress_args *a)
+{
+    int *calls = a->user;
+    (*calls)++;
+    assert_true(a->fraction >= 0 && a->fraction <= 1);
+    return 0;
+}
+
+static int stop_at_once(const rt_progress_args *a)
+{
+    (void)a;
+    return 1;
+}
+
+static void render_threads_give_the_same_image(void **state)
+{
+    enum { W = 53, H = 31 };
+    rt_scene *s = one_sphere();
+    rt_camera cam = cam_for(W, H);
+    rt_render_options o;
+    float *one = calloc(W * H * 3, sizeof *one), *many = calloc(W * H * 3, sizeof *many);
+    int t;
+    (void)state;
+    rt_render_options_init(&o, W, H);
+    o.block_size = 3;
+    assert_int_equal(rt_render(s, &cam, &o, one), RT_OK);
+    for (t = 0; t <= 4; t++) {
+        memset(many, 0, sizeof(float) * W * H * 3);
+        o.threads = t;
+        o.tile_size = 5 + t;
+        assert_int_equal(rt_render(s, &cam, &o, many), RT_OK);
+        assert_true(memcmp(one, many, sizeof(float) * W * H * 3) == 0);
+    }
+    free(one);
+    free(many);
+    rt_scene_destroy(s);
+}
+
+static void render_reports_progress_and_counts_rays(void **state)
+{
+    enum { W = 40, H = 30 };
+    rt_scene *s = one_sphere();
+    rt_camera cam = cam_for(W, H);
+    rt_render_options o;
+    rt_render_stats stats;
+    float img[W * H * 3];
+    int calls = 0;
+    (void)state;
+    memset(&stats, 0, sizeof stats);
+    rt_render_options_init(&o, W, H);
+    o.progress = count_calls;
+    o.progress_user = &calls;
+    o.stats = &stats;
+    o.block_size = 2;
+    assert_int_equal(rt_render(s, &cam, &o, img), RT_OK);
+    assert_true(calls >= 1);              /* at least the final 100 % call */
+    assert_int_equal(stats.primary_rays, (W / 2) * (H / 2));
+    assert_int_equal(stats.shape_tests[RT_SHAPE_SPHERE],
+                     stats.primary_rays + stats.shadow_rays);
+    assert_true(stats.shadow_rays > 0 && stats.shadow_rays < stats.primary_rays);
+    assert_int_equal(stats.reflected_rays + stats.refracted_rays, 0);
+    rt_scene_destroy(s);
+}
+
+static void render_cancelled_by_progress_keeps_finished_tiles(void **state)
+{
+    enum { W = 64, H = 64 };
+    rt_scene *s = one_sphere();
+    rt_camera cam = cam_for(W, H);
+    rt_render_options o;
+    float *img = malloc(sizeof(float) * W * H * 3);
+    int i, written = 0;
+    (void)state;
+    for (i = 0; i < W * H * 3; i++)
+        img[i] = -1;
+    rt_render_options_init(&o, W, H);
+    o.tile_size = 16;
+    o.progress = stop_at_once;
+    /* one thread: the first finished tile is reported, the callback stops
+     * the render, and exactly that tile is in the buffer */
+    assert_int_equal(rt_render(s, &cam, &o, img), RT_ERR_CANCELLED);
+    for (i = 0; i < W * H; i++)
+        written += img[3 * i] != -1;
+    assert_int_equal(written, 16 * 16);
+    for (i = 0; i < 16 * 16; i++)
+        assert_true(img[3 * ((i / 16) * W + i % 16)] != -1);   /* the top-left tile */
+    o.threads = -1;
+    assert_int_equal(rt_render(s, &cam, &o, img), RT_ERR_INVALID_ARGUMENT);
+    o.threads = 1;
+    o.tile_size = 0;
+    assert_int_equal(rt_render(s, &cam, &o, img), RT_ERR_INVALID_ARGUMENT);
+    free(img);
+    rt_scene_destroy(s);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -168,6 +263,9 @@ int main(void)
         cmocka_unit_test(render_regions_compose_to_the_whole_image),
         cmocka_unit_test(render_region_leaves_other_pixels_untouched),
         cmocka_unit_test(render_bad_arguments_are_refused_and_buffer_untouched),
+        cmocka_unit_test(render_threads_give_the_same_image),
+        cmocka_unit_test(render_reports_progress_and_counts_rays),
+        cmocka_unit_test(render_cancelled_by_progress_keeps_finished_tiles),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

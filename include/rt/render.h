@@ -11,6 +11,32 @@
 extern "C" {
 #endif
 
+#include <stdint.h>
+
+/* Passed to a progress callback. */
+typedef struct rt_progress_args {
+    double fraction;       /* 0..1, of the region's pixels finished          */
+    void *user;            /* rt_render_options.progress_user                */
+} rt_progress_args;
+
+/* Called from the caller's thread only: after its first finished tile, then
+ * at most every RT_PROGRESS_INTERVAL_MS milliseconds, and once at the end
+ * with fraction 1 (unless cancelled or failed); returning
+ * nonzero asks the render to stop (it then returns RT_ERR_CANCELLED after
+ * the tiles in flight finish).  Must not call back into rt_render. */
+typedef int (*rt_progress_fn)(const rt_progress_args *args);
+#define RT_PROGRESS_INTERVAL_MS 100
+
+/* Counters a render can fill in (rt_render_options.stats). */
+typedef struct rt_render_stats {
+    uint64_t primary_rays;
+    uint64_t shadow_rays;
+    uint64_t reflected_rays;
+    uint64_t refracted_rays;
+    uint64_t shape_tests[RT_SHAPE_BOOLEAN + 1]; /* generic hit routine calls,
+                                                   by rt_shape_kind       */
+} rt_render_stats;
+
 /*
  * What to render.  Initialise with rt_render_options_init() so that fields
  * added later get their defaults.
@@ -29,9 +55,18 @@ typedef struct rt_render_options {
     int width, height;     /* image size in pixels, >= 1                    */
     int block_size;        /* >= 1, at most max(width, height)               */
     int x0, y0, x1, y1;    /* region; default the whole image               */
+    int threads;           /* 1 (default): the caller's thread only; 0: one
+                              per core; n: n threads (POSIX threads).  The
+                              image is the same, bit for bit, for any n.  */
+    int tile_size;         /* pixels per tile side handed to a thread (rounded
+                              up to whole blocks), default 32              */
+    rt_progress_fn progress; /* optional, NULL by default                   */
+    void *progress_user;
+    rt_render_stats *stats;  /* optional: counters added into *stats        */
 } rt_render_options;
 
-/* Defaults: block_size 1, the whole width × height image. */
+/* Defaults: block_size 1, the whole width × height image, one thread,
+ * tiles of 32, no progress callback, no stats. */
 RT_API void rt_render_options_init(rt_render_options *opts, int width, int height);
 
 /*
@@ -41,9 +76,13 @@ RT_API void rt_render_options_init(rt_render_options *opts, int width, int heigh
  * linear and not clamped.
  * Errors (buffer untouched): RT_ERR_INVALID_ARGUMENT (NULL; width, height
  * < 1; block_size < 1 or larger than the image; a region outside the image
- * or empty), RT_ERR_IMAGE_TOO_LARGE (width * height > RT_MAX_PIXELS),
- * RT_ERR_SCENE_NOT_COMMITTED.
+ * or empty; threads < 0 or > RT_MAX_THREADS; tile_size < 1),
+ * RT_ERR_IMAGE_TOO_LARGE (width * height > RT_MAX_PIXELS),
+ * RT_ERR_SCENE_NOT_COMMITTED.  Errors during the render: RT_ERR_CANCELLED
+ * (the progress callback asked to stop: finished tiles are in the buffer,
+ * the others untouched), RT_ERR_OUT_OF_MEMORY.
  */
+#define RT_MAX_THREADS 256
 RT_API rt_status rt_render(const rt_scene *scene, const rt_camera *cam,
                            const rt_render_options *opts, float *rgb);
 

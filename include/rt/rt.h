@@ -11,6 +11,7 @@
 #ifndef RT_RT_H
 #define RT_RT_H
 #include "rt/common.h"
+#include "rt/alloc.h"
 #include "rt/math.h"
 #include "rt/ray.h"
 #include "rt/hit.h"

@@ -1,13 +1,22 @@
-/* rt_render: one ray per block (the textbook's color_rect loop), into a
- * caller-owned float RGB buffer, for the whole image or a region of it. */
+/* rt_render: one ray per block (the textbook's color_rect loop) into a
+ * caller-owned float RGB buffer, for the whole image or a region of it,
+ * split into tiles that worker threads take one at a time. */
+#define _POSIX_C_SOURCE 200809L
+#include <string.h>
+#include <time.h>
+#include <unistd.h>
 #include "rt/render.h"
 #include "scene/scene.h"
 #include "shading/shade.h"
+#ifdef RT_HAVE_THREADS
+#include <pthread.h>
+#endif
 
 void rt_render_options_init(rt_render_options *o, int width, int height)
 {
     if (o == NULL)
         return;
+    memset(o, 0, sizeof *o);
     o->width = width;
     o->height = height;
     o->block_size = 1;
@@ -15,6 +24,8 @@ void rt_render_options_init(rt_render_options *o, int width, int height)
     o->y0 = 0;
     o->x1 = width;
     o->y1 = height;
+    o->threads = 1;
+    o->tile_size = 32;
 }
 
 static rt_status check(const rt_scene *scene, const rt_camera *cam,
@@ -31,39 +42,60 @@ static rt_status check(const rt_scene *scene, const rt_camera *cam,
     if (o->x0 < 0 || o->y0 < 0 || o->x1 > o->width || o->y1 > o->height ||
         o->x0 >= o->x1 || o->y0 >= o->y1)
         return RT_ERR_INVALID_ARGUMENT;
+    if (o->threads < 0 || o->threads > RT_MAX_THREADS || o->tile_size < 1)
+        return RT_ERR_INVALID_ARGUMENT;
     if (!scene->committed)
         return RT_ERR_SCENE_NOT_COMMITTED;
     return RT_OK;
 }
 
-rt_status rt_render(const rt_scene *scene, const rt_camera *cam,
-                    const rt_render_options *o, float *rgb)
+/* The shared state of one render. */
+typedef struct job {
+    const rt_scene *scene;
+    const rt_camera *cam;
+    const rt_render_options *o;
+    float *rgb;
+    int tile;                 /* tile side in pixels, whole blocks          */
+    int tx0, ty0, tiles_x;    /* tile grid over the region, image-aligned   */
+    int tile_count;
+    long long pixels_total;
+    /* guarded by `lock` when threads run */
+    int next_tile;
+    long long pixels_done;
+    int cancelled;
+    rt_status status;
+    rt_render_stats stats;
+#ifdef RT_HAVE_THREADS
+    pthread_mutex_t lock;
+#endif
+} job;
+
+/* Renders tile `k` of the job: every block overlapping it, through the
+ * block's centre, the pixels clipped to tile ∩ region.  Returns the number
+ * of pixels written. */
+static long long render_tile(const job *j, int k, rt__trace *tr)
 {
-    rt_status st = check(scene, cam, o, rgb);
-    int B, bx0, bx1, by0, by1, bx, by;
-    rt__trace tr;
-    if (st != RT_OK)
-        return st;
-    rt__trace_init(&tr);
-    B = o->block_size;
-    /* the blocks that overlap the region, counted on the whole image's grid */
-    bx0 = o->x0 / B;
-    by0 = o->y0 / B;
-    bx1 = (o->x1 - 1) / B;
-    by1 = (o->y1 - 1) / B;
-    for (by = by0; by <= by1; by++) {
+    const rt_render_options *o = j->o;
+    const int B = o->block_size;
+    int x0 = (j->tx0 + k % j->tiles_x) * j->tile, y0 = (j->ty0 + k / j->tiles_x) * j->tile;
+    int x1 = x0 + j->tile, y1 = y0 + j->tile, bx, by;
+    if (x0 < o->x0) x0 = o->x0;
+    if (y0 < o->y0) y0 = o->y0;
+    if (x1 > o->x1) x1 = o->x1;
+    if (y1 > o->y1) y1 = o->y1;
+    for (by = y0 / B; by <= (y1 - 1) / B; by++) {
         int py0 = by * B, py1 = py0 + B;
-        if (py0 < o->y0) py0 = o->y0;
-        if (py1 > o->y1) py1 = o->y1;
-        for (bx = bx0; bx <= bx1; bx++) {
+        if (py0 < y0) py0 = y0;
+        if (py1 > y1) py1 = y1;
+        for (bx = x0 / B; bx <= (x1 - 1) / B; bx++) {
             int px0 = bx * B, px1 = px0 + B, x, y;
-            rt_ray ray = rt_camera_ray(cam, o->width, o->height,
+            rt_ray ray = rt_camera_ray(j->cam, o->width, o->height,
                                        bx * B + 0.5 * B, by * B + 0.5 * B);
-            rt_color c = rt__shade(scene, &ray, &tr);
-            if (px0 < o->x0) px0 = o->x0;
-            if (px1 > o->x1) px1 = o->x1;
+            rt_color c = rt__shade(j->scene, &ray, tr);
+            if (px0 < x0) px0 = x0;
+            if (px1 > x1) px1 = x1;
             for (y = py0; y < py1; y++) {
-                float *row = rgb + ((size_t)y * (size_t)o->width) * 3;
+                float *row = j->rgb + ((size_t)y * (size_t)o->width) * 3;
                 for (x = px0; x < px1; x++) {
                     row[3 * x + 0] = (float)c.r;
                     row[3 * x + 1] = (float)c.g;
@@ -72,7 +104,159 @@ rt_status rt_render(const rt_scene *scene, const rt_camera *cam,
             }
         }
     }
-    st = tr.status;
+    return (long long)(x1 - x0) * (y1 - y0);
+}
+
+static double now_ms(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return ts.tv_sec * 1e3 + ts.tv_nsec * 1e-6;
+}
+
+static void add_stats(rt_render_stats *into, const rt_render_stats *s)
+{
+    size_t i;
+    into->primary_rays += s->primary_rays;
+    into->shadow_rays += s->shadow_rays;
+    into->reflected_rays += s->reflected_rays;
+    into->refracted_rays += s->refracted_rays;
+    for (i = 0; i < sizeof s->shape_tests / sizeof s->shape_tests[0]; i++)
+        into->shape_tests[i] += s->shape_tests[i];
+}
+
+static void lock(job *j, int threaded)
+{
+#ifdef RT_HAVE_THREADS
+    if (threaded) pthread_mutex_lock(&j->lock);
+#else
+    (void)j; (void)threaded;
+#endif
+}
+
+static void unlock(job *j, int threaded)
+{
+#ifdef RT_HAVE_THREADS
+    if (threaded) pthread_mutex_unlock(&j->lock);
+#else
+    (void)j; (void)threaded;
+#endif
+}
+
+/* Takes tiles until none are left or the render is cancelled.  The caller's
+ * own thread (`reporter`) also reports progress, at a bounded rate. */
+static void work(job *j, int threaded, int reporter)
+{
+    rt__trace tr;
+    double last = -1e300;     /* the first finished tile is always reported */
+    rt__trace_init(&tr);
+    for (;;) {
+        int k;
+        long long done;
+        lock(j, threaded);
+        k = j->cancelled || j->status != RT_OK ? j->tile_count : j->next_tile++;
+        unlock(j, threaded);
+        if (k >= j->tile_count)
+            break;
+        done = render_tile(j, k, &tr);
+        lock(j, threaded);
+        j->pixels_done += done;
+        done = j->pixels_done;
+        if (tr.status != RT_OK && j->status == RT_OK)
+            j->status = tr.status;
+        unlock(j, threaded);
+        if (reporter && j->o->progress != NULL && now_ms() - last >= RT_PROGRESS_INTERVAL_MS &&
+            done < j->pixels_total) {
+            rt_progress_args a;
+            a.fraction = (double)done / (double)j->pixels_total;
+            a.user = j->o->progress_user;
+            last = now_ms();
+            if (j->o->progress(&a)) {
+                lock(j, threaded);
+                j->cancelled = 1;
+                unlock(j, threaded);
+            }
+        }
+    }
+    lock(j, threaded);
+    add_stats(&j->stats, &tr.stats);
+    if (tr.status != RT_OK && j->status == RT_OK)
+        j->status = tr.status;
+    unlock(j, threaded);
     rt__trace_release(&tr);
-    return st;
+}
+
+#ifdef RT_HAVE_THREADS
+static void *worker(void *arg)
+{
+    work(arg, 1, 0);
+    return NULL;
+}
+#endif
+
+rt_status rt_render(const rt_scene *scene, const rt_camera *cam,
+                    const rt_render_options *o, float *rgb)
+{
+    rt_status st = check(scene, cam, o, rgb);
+    int threads, tx1, ty1;
+    job j;
+    if (st != RT_OK)
+        return st;
+    memset(&j, 0, sizeof j);
+    j.scene = scene;
+    j.cam = cam;
+    j.o = o;
+    j.rgb = rgb;
+    /* whole blocks per tile, so no block is shaded twice */
+    j.tile = (o->tile_size + o->block_size - 1) / o->block_size * o->block_size;
+    if (j.tile > o->width && j.tile > o->height)
+        j.tile = (o->width > o->height ? o->width : o->height);
+    j.tx0 = o->x0 / j.tile;
+    j.ty0 = o->y0 / j.tile;
+    tx1 = (o->x1 - 1) / j.tile;
+    ty1 = (o->y1 - 1) / j.tile;
+    j.tiles_x = tx1 - j.tx0 + 1;
+    j.tile_count = j.tiles_x * (ty1 - j.ty0 + 1);
+    j.pixels_total = (long long)(o->x1 - o->x0) * (o->y1 - o->y0);
+    j.status = RT_OK;
+
+    threads = o->threads;
+    if (threads == 0) {
+        long n = sysconf(_SC_NPROCESSORS_ONLN);
+        threads = n < 1 ? 1 : n > RT_MAX_THREADS ? RT_MAX_THREADS : (int)n;
+    }
+    if (threads > j.tile_count)
+        threads = j.tile_count;
+#ifdef RT_HAVE_THREADS
+    if (threads > 1) {
+        pthread_t ids[RT_MAX_THREADS];
+        int started = 0, i;
+        if (pthread_mutex_init(&j.lock, NULL) != 0)
+            threads = 1;
+        for (i = 1; i < threads; i++) {
+            if (pthread_create(&ids[started], NULL, worker, &j) != 0)
+                break;           /* fewer threads: same image, just slower */
+            started++;
+        }
+        work(&j, 1, 1);
+        for (i = 0; i < started; i++)
+            pthread_join(ids[i], NULL);
+        if (threads > 1)
+            pthread_mutex_destroy(&j.lock);
+    } else
+#endif
+    {
+        work(&j, 0, 1);
+    }
+    if (o->progress != NULL && !j.cancelled && j.status == RT_OK) {
+        rt_progress_args a;
+        a.fraction = 1;
+        a.user = o->progress_user;
+        o->progress(&a);
+    }
+    if (o->stats != NULL)
+        add_stats(o->stats, &j.stats);
+    if (j.status != RT_OK)
+        return j.status;
+    return j.cancelled ? RT_ERR_CANCELLED : RT_OK;
 }

@@ -132,7 +132,9 @@ int rt__object_collect(const rt_object *o, const rt_ray *ray, rt__trace *tr,
     int in_a, in_b;
     if (o->kind != RT_SHAPE_BOOLEAN) {
         rt_hitinfo tmp[RT_MAX_SHAPE_HITS];
-        int n = rt__shape_hit(o, &local, tmp), i;
+        int n, i;
+        tr->stats.shape_tests[o->kind]++;
+        n = rt__shape_hit(o, &local, tmp);
         if (!rt__trace_reserve(tr, base + (size_t)n))
             return 0;
         for (i = 0; i < n; i++) {
@@ -146,6 +148,7 @@ int rt__object_collect(const rt_object *o, const rt_ray *ray, rt__trace *tr,
         *inside = n > 0 ? !tmp[0].is_entering : (o->kind == RT_SHAPE_PLANE && local.start.z < 0);
         return 1;
     }
+    tr->stats.shape_tests[RT_SHAPE_BOOLEAN]++;
     if (!rt__object_collect(o->a, &local, tr, base, &na, &in_a) ||
         !rt__object_collect(o->b, &local, tr, base + na, &nb, &in_b) ||
         !rt__trace_reserve(tr, base + 2 * (na + nb)))

@@ -198,6 +198,7 @@ int rt__scene_closest(const rt_scene *s, const rt_ray *ray, rt_hitinfo *hit, rt_
         } else {
             rt_hitinfo hits[RT_MAX_SHAPE_HITS];
             rt_ray g = rt__object_generic_ray(o, ray);
+            tr->stats.shape_tests[o->kind]++;
             /* hits come sorted, so the first is this object's closest */
             if (rt__shape_hit(o, &g, hits) > 0 && hits[0].t < best_hit.t) {
                 best_hit = hits[0];
@@ -249,7 +250,9 @@ int rt__scene_shadow(const rt_scene *s, const rt_ray *ray, rt__trace *tr, rt_col
         } else {
             rt_hitinfo hits[RT_MAX_SHAPE_HITS];
             rt_ray g = rt__object_generic_ray(o, ray);
-            int n = rt__shape_hit(o, &g, hits), k;
+            int n, k;
+            tr->stats.shape_tests[o->kind]++;
+            n = rt__shape_hit(o, &g, hits);
             for (k = 0; k < n && hits[k].t < 1; k++) {
                 if (!s->has_transparency)
                     return 1;

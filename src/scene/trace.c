@@ -6,6 +6,7 @@ void rt__trace_init(rt__trace *tr)
     tr->hits = tr->local;
     tr->capacity = RT_TRACE_LOCAL_HITS;
     tr->status = RT_OK;
+    memset(&tr->stats, 0, sizeof tr->stats);
 }
 
 void rt__trace_release(rt__trace *tr)

@@ -4,6 +4,7 @@
 #ifndef RT_SCENE_TRACE_H
 #define RT_SCENE_TRACE_H
 #include "rt/hit.h"
+#include "rt/render.h"
 #include "core/alloc.h"
 
 #define RT_TRACE_LOCAL_HITS 32
@@ -12,6 +13,7 @@ typedef struct rt__trace {
     rt_hitinfo *hits;      /* scratch: `local` until it outgrows it         */
     size_t capacity;
     rt_status status;      /* RT_OK, or the first error                     */
+    rt_render_stats stats; /* rays and shape tests traced with this state   */
     rt_hitinfo local[RT_TRACE_LOCAL_HITS];
 } rt__trace;
 

@@ -31,6 +31,7 @@ static rt_color shade_local(const rt_scene *s, const rt_ray *ray, const rt_hitin
             continue;            /* light behind the surface: no diffuse, no specular */
         feeler.start = rt__spawn_origin(ray, h, to_light);
         feeler.dir = rt_vec3_sub(L->position, feeler.start);
+        tr->stats.shadow_rays++;
         if (rt__scene_shadow(s, &feeler, tr, &light))
             continue;
         term = rt_color_scale(mat->diffuse, lambert);
@@ -95,6 +96,7 @@ rt_color rt__trace_ray(const rt_scene *s, const rt_ray *ray, const rt__path *pat
             next.weight = path->weight * max_channel(kr);
             next.ior_here = path->ior_here;
             next.ior_outside = path->ior_outside;
+            tr->stats.reflected_rays++;
             c = rt_color_add(c, rt_color_mul(kr, rt__trace_ray(s, &r, &next, tr)));
         }
         if (max_channel(kt) * path->weight >= s->min_weight) {
@@ -103,6 +105,7 @@ rt_color rt__trace_ray(const rt_scene *s, const rt_ray *ray, const rt__path *pat
             r.start = rt__spawn_origin(ray, &h, r.dir);
             next.weight = path->weight * max_channel(kt);
             rt__path_cross(path, entering, mat->ior, &next);
+            tr->stats.refracted_rays++;
             c = rt_color_add(c, rt_color_mul(kt, rt__trace_ray(s, &r, &next, tr)));
         }
     }
@@ -113,6 +116,7 @@ rt_color rt__shade(const rt_scene *s, const rt_ray *ray, rt__trace *tr)
 {
     rt__path primary;
     rt__path_init(&primary);
+    tr->stats.primary_rays++;
     return rt__trace_ray(s, ray, &primary, tr);
 }
 

@@ -152,30 +152,6 @@ static double crit_refine(const torus_line *L, double a, double b, int sa,
     return x;
 }
 
-/* The root of F in [a, b] where the torus function has sign sa at a and −sa
- * at b; fa, fb the computed F there (F is outside its rounding noise at
- * both); crit_a/b: the end is a critical point of F.  Halley. */
-static double root_refine(const torus_line *L, double a, double b, int sa,
-                          double fa, double fb, int crit_a, int crit_b)
-{
-    double x = first_guess(a, b, fa, fb, 12.0 * a * a + 2.0 * L->p,
-                           12.0 * b * b + 2.0 * L->p, crit_a, crit_b);
-    int fell = 0;
-    for (int it = 0; it < TORUS_MAX_ITER; it++) {
-        double f1, f2, eb, xn;
-        double f = quartic(L, x, &f1, &f2, &eb);
-        if (fabs(f) <= eb)      /* in F's rounding noise: G polishes later */
-            return x;
-        if ((f > 0) == (sa > 0)) { a = x; fa = f; } else { b = x; fb = f; }
-        xn = fallback_iterate(x - 2.0 * f * f1 / (2.0 * f1 * f1 - f * f2),
-                              a, b, fa, fb, &fell);
-        if (fabs(xn - x) <= TORUS_STEP_STOP)
-            return xn;
-        x = xn;
-    }
-    return x;
-}
-
 /* Sign of the torus function at P0 + d u (+1 outside, −1 inside, 0 on);
  * *f = F(u); *noisy = 1 when F was inside its error bound and G decided. */
 static int sign_at(const torus_line *L, double u, double *f, int *noisy)
@@ -216,6 +192,30 @@ static double g_refine(const torus_line *L, double a, double b, int sa,
         }
         xn = fallback_iterate(x - g / dg, a, b, ga, gb, &fell);
         if (fabs(xn - x) <= TORUS_STEP_TOL)
+            return xn;
+        x = xn;
+    }
+    return x;
+}
+
+/* The root of F in [a, b] where the torus function has sign sa at a and −sa
+ * at b; fa, fb the computed F there (F is outside its rounding noise at
+ * both); crit_a/b: the end is a critical point of F.  Halley. */
+static double root_refine(const torus_line *L, double a, double b, int sa,
+                          double fa, double fb, int crit_a, int crit_b)
+{
+    double x = first_guess(a, b, fa, fb, 12.0 * a * a + 2.0 * L->p,
+                           12.0 * b * b + 2.0 * L->p, crit_a, crit_b);
+    int fell = 0;
+    for (int it = 0; it < TORUS_MAX_ITER; it++) {
+        double f1, f2, eb, xn;
+        double f = quartic(L, x, &f1, &f2, &eb);
+        if (fabs(f) <= eb)      /* in F's rounding noise: G polishes later */
+            return x;
+        if ((f > 0) == (sa > 0)) { a = x; fa = f; } else { b = x; fb = f; }
+        xn = fallback_iterate(x - 2.0 * f * f1 / (2.0 * f1 * f1 - f * f2),
+                              a, b, fa, fb, &fell);
+        if (fabs(xn - x) <= TORUS_STEP_STOP)
             return xn;
         x = xn;
     }
@@ -394,7 +394,7 @@ int rt_torus_hit(double r, const rt_ray *ray, rt_hitinfo hits[RT_TORUS_MAX_HITS]
                 double tn = t - g / dg;
                 if (tn >= ta && tn <= tb)
                     t = tn;
-                if (t > 0.0) {
+                if (t > 0.0 && t <= DBL_MAX) {  /* |c| tiny: t may overflow */
                     /* the outward normal ∇G/2 = ((1 − 1/ρ) x, (1 − 1/ρ) y, z),
                      * from the point before the (sub-ulp-of-r) polish step */
                     rt_hitinfo *hp = &hits[n++];
