@@ -30,6 +30,9 @@ void rt_scene_destroy(rt_scene *scene)
         rt__object_free(scene->objects[i]);
     rt__free(scene->objects);
     rt__free(scene->lights);
+    rt__bvh_release(&scene->bvh);
+    rt__free((void *)scene->bvh_objects);
+    rt__free((void *)scene->loose);
     rt__free(scene);
 }
 
@@ -150,6 +153,70 @@ rt_status rt_scene_set_trace_limits(rt_scene *scene, int max_depth, double min_w
     return RT_OK;
 }
 
+static int is_bounded(const rt_box *b)
+{
+    return isfinite(b->lo.x) && isfinite(b->lo.y) && isfinite(b->lo.z) &&
+           isfinite(b->hi.x) && isfinite(b->hi.y) && isfinite(b->hi.z);
+}
+
+/* Splits the objects into the BVH's and the loose ones; on failure the
+ * scene is as before. */
+static rt_status build_acceleration(rt_scene *s)
+{
+    size_t n = s->object_count, i, nb = 0, nl = 0;
+    rt_box *boxes = rt__realloc_array(NULL, n ? n : 1, sizeof *boxes);
+    const rt_object **bounded = rt__realloc_array(NULL, n ? n : 1, sizeof *bounded);
+    const rt_object **loose = rt__realloc_array(NULL, n ? n : 1, sizeof *loose);
+    const rt_object **ordered = NULL;
+    rt__bvh bvh;
+    rt_status st = RT_OK;
+    memset(&bvh, 0, sizeof bvh);
+    if (boxes == NULL || bounded == NULL || loose == NULL) {
+        st = RT_ERR_OUT_OF_MEMORY;
+        goto done;
+    }
+    for (i = 0; i < n; i++) {
+        rt_box b = rt__object_parent_bounds(s->objects[i]);
+        if (is_bounded(&b)) {
+            boxes[nb] = b;
+            bounded[nb++] = s->objects[i];
+        } else {
+            loose[nl++] = s->objects[i];
+        }
+    }
+    if (nb < RT_BVH_MIN_OBJECTS) {
+        /* the plain loop, in the order the objects were added */
+        for (i = 0, nl = 0; i < n; i++)
+            loose[nl++] = s->objects[i];
+        nb = 0;
+    } else {
+        st = rt__bvh_build(&bvh, boxes, nb);
+        if (st == RT_OK) {
+            ordered = rt__realloc_array(NULL, nb, sizeof *ordered);
+            if (ordered == NULL)
+                st = RT_ERR_OUT_OF_MEMORY;
+        }
+        if (st != RT_OK)
+            goto done;
+        for (i = 0; i < nb; i++)
+            ordered[i] = bounded[bvh.items[i]];
+    }
+    s->bvh = bvh;
+    s->bvh_objects = ordered;
+    s->loose = loose;
+    s->loose_count = nl;
+    loose = NULL;
+    ordered = NULL;
+    memset(&bvh, 0, sizeof bvh);
+done:
+    rt__bvh_release(&bvh);
+    rt__free(boxes);
+    rt__free((void *)bounded);
+    rt__free((void *)loose);
+    rt__free((void *)ordered);
+    return st;
+}
+
 static int any_transparent(const rt_object *o)
 {
     if (o->kind == RT_SHAPE_BOOLEAN)
@@ -162,8 +229,12 @@ rt_status rt_scene_commit(rt_scene *scene)
     size_t i;
     if (scene == NULL)
         return RT_ERR_INVALID_ARGUMENT;
+    rt_status st;
     if (scene->committed)
         return RT_OK;
+    st = build_acceleration(scene);
+    if (st != RT_OK)
+        return st;
     scene->has_transparency = 0;
     for (i = 0; i < scene->object_count; i++) {
         scene->objects[i]->frozen = 1;
@@ -177,46 +248,89 @@ rt_status rt_scene_commit(rt_scene *scene)
 size_t rt_scene_object_count(const rt_scene *scene) { return scene ? scene->object_count : 0; }
 size_t rt_scene_light_count(const rt_scene *scene) { return scene ? scene->light_count : 0; }
 
-int rt__scene_closest(const rt_scene *s, const rt_ray *ray, rt_hitinfo *hit, rt__trace *tr)
+/* The running closest hit of a query. */
+typedef struct closest {
+    rt_hitinfo hit;          /* hit.t = +inf while nothing is hit            */
+    const rt_object *object;
+    int is_boolean;
+} closest;
+
+static void closest_test(const rt_object *o, const rt_ray *ray, rt__trace *tr, closest *c)
 {
-    const rt_object *best = NULL;
-    rt_hitinfo best_hit;
-    int best_is_boolean = 0;
-    size_t i;
-    best_hit.t = INFINITY;
-    for (i = 0; i < s->object_count; i++) {
-        const rt_object *o = s->objects[i];
-        if (o->kind == RT_SHAPE_BOOLEAN) {
-            size_t n;
-            int inside;
-            if (rt__object_collect(o, ray, tr, 0, &n, &inside) && n > 0 &&
-                tr->hits[0].t < best_hit.t) {
-                best_hit = tr->hits[0];
-                best = o;
-                best_is_boolean = 1;
-            }
-        } else {
-            rt_hitinfo hits[RT_MAX_SHAPE_HITS];
-            rt_ray g = rt__object_generic_ray(o, ray);
-            tr->stats.shape_tests[o->kind]++;
-            /* hits come sorted, so the first is this object's closest */
-            if (rt__shape_hit(o, &g, hits) > 0 && hits[0].t < best_hit.t) {
-                best_hit = hits[0];
-                best = o;
-                best_is_boolean = 0;
-            }
+    if (o->kind == RT_SHAPE_BOOLEAN) {
+        size_t n;
+        int inside;
+        if (rt__object_collect(o, ray, tr, 0, &n, &inside) && n > 0 && tr->hits[0].t < c->hit.t) {
+            c->hit = tr->hits[0];
+            c->object = o;
+            c->is_boolean = 1;
+        }
+    } else {
+        rt_hitinfo hits[RT_MAX_SHAPE_HITS];
+        rt_ray g = rt__object_generic_ray(o, ray);
+        tr->stats.shape_tests[o->kind]++;
+        /* hits come sorted, so the first is this object's closest */
+        if (rt__shape_hit(o, &g, hits) > 0 && hits[0].t < c->hit.t) {
+            c->hit = hits[0];
+            c->object = o;
+            c->is_boolean = 0;
         }
     }
-    if (best == NULL)
-        return 0;
-    if (best_is_boolean) {
-        /* collect gave a world normal and the leaf object already */
-        best_hit.point = rt_ray_at(ray, best_hit.t);
-        best_hit.normal = rt_vec3_normalize(best_hit.normal);
-    } else {
-        rt__hit_to_world(best, ray, &best_hit);
+}
+
+static void ray_setup(const rt_ray *ray, double o[3], double inv[3])
+{
+    o[0] = ray->start.x; o[1] = ray->start.y; o[2] = ray->start.z;
+    inv[0] = 1.0 / ray->dir.x; inv[1] = 1.0 / ray->dir.y; inv[2] = 1.0 / ray->dir.z;
+}
+
+int rt__scene_closest(const rt_scene *s, const rt_ray *ray, rt_hitinfo *hit, rt__trace *tr)
+{
+    closest c;
+    size_t i;
+    c.hit.t = INFINITY;
+    c.object = NULL;
+    c.is_boolean = 0;
+    for (i = 0; i < s->loose_count; i++)
+        closest_test(s->loose[i], ray, tr, &c);
+    if (s->bvh.node_count > 0) {
+        /* front to back: the near child first, skipping nodes entered
+         * beyond the closest hit so far */
+        uint32_t stack[RT_BVH_MAX_DEPTH];
+        int sp = 0;
+        uint32_t node = 0;
+        double o[3], inv[3];
+        ray_setup(ray, o, inv);
+        for (;;) {
+            const rt__bvh_node *n = &s->bvh.nodes[node];
+            if (rt__bvh_enter(n, o, inv, c.hit.t) < c.hit.t) {
+                if (n->count > 0) {
+                    uint32_t k;
+                    for (k = 0; k < n->count; k++)
+                        closest_test(s->bvh_objects[n->index + k], ray, tr, &c);
+                } else {
+                    uint32_t near = node + 1, far = n->index;
+                    if (inv[n->axis] < 0) { uint32_t t = near; near = far; far = t; }
+                    stack[sp++] = far;
+                    node = near;
+                    continue;
+                }
+            }
+            if (sp == 0)
+                break;
+            node = stack[--sp];
+        }
     }
-    *hit = best_hit;
+    if (c.object == NULL)
+        return 0;
+    if (c.is_boolean) {
+        /* collect gave a world normal and the leaf object already */
+        c.hit.point = rt_ray_at(ray, c.hit.t);
+        c.hit.normal = rt_vec3_normalize(c.hit.normal);
+    } else {
+        rt__hit_to_world(c.object, ray, &c.hit);
+    }
+    *hit = c.hit;
     return 1;
 }
 
@@ -227,39 +341,73 @@ static rt_color crossing(const rt_object *leaf)
 }
 
 
+/* Crossings of one object by a feeler over (0,1): returns 1 when blocked,
+ * else filters *keep by what each crossing lets through. */
+static int shadow_test(const rt_scene *s, const rt_object *o, const rt_ray *ray, rt__trace *tr,
+                       rt_color *keep)
+{
+    if (!o->casts_shadow)
+        return 0;
+    if (o->kind == RT_SHAPE_BOOLEAN) {
+        size_t n, k;
+        int inside;
+        if (!rt__object_collect(o, ray, tr, 0, &n, &inside))
+            return 0;
+        for (k = 0; k < n && tr->hits[k].t < 1; k++) {
+            if (!s->has_transparency)
+                return 1;
+            *keep = rt_color_mul(*keep, crossing(tr->hits[k].object));
+            if (is_black(*keep))
+                return 1;
+        }
+    } else {
+        rt_hitinfo hits[RT_MAX_SHAPE_HITS];
+        rt_ray g = rt__object_generic_ray(o, ray);
+        int n, k;
+        tr->stats.shape_tests[o->kind]++;
+        n = rt__shape_hit(o, &g, hits);
+        for (k = 0; k < n && hits[k].t < 1; k++) {
+            if (!s->has_transparency)
+                return 1;
+            *keep = rt_color_mul(*keep, crossing(o));
+            if (is_black(*keep))
+                return 1;
+        }
+    }
+    return 0;
+}
+
 int rt__scene_shadow(const rt_scene *s, const rt_ray *ray, rt__trace *tr, rt_color *light)
 {
     rt_color keep = rt_color_make(1, 1, 1);
     size_t i;
-    for (i = 0; i < s->object_count; i++) {
-        const rt_object *o = s->objects[i];
-        if (!o->casts_shadow)
-            continue;
-        if (o->kind == RT_SHAPE_BOOLEAN) {
-            size_t n, k;
-            int inside;
-            if (!rt__object_collect(o, ray, tr, 0, &n, &inside))
-                continue;
-            for (k = 0; k < n && tr->hits[k].t < 1; k++) {
-                if (!s->has_transparency)
-                    return 1;
-                keep = rt_color_mul(keep, crossing(tr->hits[k].object));
-                if (is_black(keep))
-                    return 1;
+    for (i = 0; i < s->loose_count; i++)
+        if (shadow_test(s, s->loose[i], ray, tr, &keep))
+            return 1;
+    if (s->bvh.node_count > 0) {
+        /* any order will do; stop at the first opaque blocker */
+        uint32_t stack[RT_BVH_MAX_DEPTH];
+        int sp = 0;
+        uint32_t node = 0;
+        double o[3], inv[3];
+        ray_setup(ray, o, inv);
+        for (;;) {
+            const rt__bvh_node *n = &s->bvh.nodes[node];
+            if (rt__bvh_enter(n, o, inv, 1.0) < 1.0) {
+                if (n->count > 0) {
+                    uint32_t k;
+                    for (k = 0; k < n->count; k++)
+                        if (shadow_test(s, s->bvh_objects[n->index + k], ray, tr, &keep))
+                            return 1;
+                } else {
+                    stack[sp++] = n->index;
+                    node = node + 1;
+                    continue;
+                }
             }
-        } else {
-            rt_hitinfo hits[RT_MAX_SHAPE_HITS];
-            rt_ray g = rt__object_generic_ray(o, ray);
-            int n, k;
-            tr->stats.shape_tests[o->kind]++;
-            n = rt__shape_hit(o, &g, hits);
-            for (k = 0; k < n && hits[k].t < 1; k++) {
-                if (!s->has_transparency)
-                    return 1;
-                keep = rt_color_mul(keep, crossing(o));
-                if (is_black(keep))
-                    return 1;
-            }
+            if (sp == 0)
+                break;
+            node = stack[--sp];
         }
     }
     *light = rt_color_mul(*light, keep);

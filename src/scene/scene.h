@@ -3,6 +3,11 @@
 #define RT_SCENE_SCENE_H
 #include "rt/scene.h"
 #include "scene/object.h"
+#include "scene/bvh.h"
+
+/* Below this many bounded objects a plain loop beats the BVH (measured:
+ * bench/bvh_threshold, docs/performance.md). */
+#define RT_BVH_MIN_OBJECTS 6
 
 struct rt_scene {
     rt_object **objects;
@@ -13,6 +18,12 @@ struct rt_scene {
     rt_color background;
     int max_depth;         /* see rt_scene_set_trace_limits                 */
     double min_weight;
+    /* built at commit */
+    rt__bvh bvh;                /* over bvh_objects, when used                */
+    const rt_object **bvh_objects; /* bounded objects in BVH leaf order       */
+    const rt_object **loose;    /* tested one by one: unbounded objects, or all
+                                   of them when the BVH does not pay          */
+    size_t loose_count;
     int has_transparency;  /* some material lets shadow feelers through     */
     int committed;
 };

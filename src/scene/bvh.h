@@ -1,0 +1,53 @@
+/* A bounding volume hierarchy over the bounded objects of a scene: built
+ * with the surface-area heuristic at commit, flattened depth-first into an
+ * array of 32-byte nodes (the left child follows its parent). */
+#ifndef RT_SCENE_BVH_H
+#define RT_SCENE_BVH_H
+#include <stdint.h>
+#include "rt/shapes.h"
+#include "core/alloc.h"
+
+typedef struct rt__bvh_node {
+    float lo[3], hi[3];    /* rounded outward from the double boxes          */
+    uint32_t index;        /* inner: right child; leaf: first item           */
+    uint16_t count;        /* 0 for inner nodes, else items in the leaf      */
+    uint16_t axis;         /* split axis: children in front-to-back order    */
+} rt__bvh_node;
+
+typedef struct rt__bvh {
+    rt__bvh_node *nodes;
+    size_t node_count;
+    uint32_t *items;       /* the caller's box indices, in leaf order        */
+    size_t item_count;
+} rt__bvh;
+
+/* Deepest tree the builder makes (traversal stacks are this big). */
+#define RT_BVH_MAX_DEPTH 64
+
+/* Builds over boxes[0..n).  On failure (out of memory) *bvh is empty. */
+RT_INTERNAL rt_status rt__bvh_build(rt__bvh *bvh, const rt_box *boxes, size_t n);
+RT_INTERNAL void rt__bvh_release(rt__bvh *bvh);
+
+/* The slab test of `node` against the ray start `o` and reciprocal direction
+ * `inv` over [0, tmax]: returns the entry time or +inf on a miss.  The far
+ * time is widened by RT_BVH_SLAB_SLACK so that rounding in the slab
+ * arithmetic never drops a hit that lies on the box (Ize, "Robust BVH Ray
+ * Traversal", JCGT 2013; pbrt's 1 + 2γ₃). */
+#define RT_BVH_SLAB_SLACK (1.0 + 6.0 * 1.1102230246251565e-16)
+static inline double rt__bvh_enter(const rt__bvh_node *n, const double o[3],
+                                   const double inv[3], double tmax)
+{
+    double t0 = 0, t1 = tmax;
+    int a;
+    for (a = 0; a < 3; a++) {
+        double tn = (n->lo[a] - o[a]) * inv[a];
+        double tf = (n->hi[a] - o[a]) * inv[a];
+        if (tn > tf) { double t = tn; tn = tf; tf = t; }
+        tf *= RT_BVH_SLAB_SLACK;
+        /* NaN (0 · ∞ for a ray in a slab plane) constrains nothing */
+        if (tn > t0) t0 = tn;
+        if (tf < t1) t1 = tf;
+    }
+    return t0 <= t1 ? t0 : INFINITY;
+}
+#endif
