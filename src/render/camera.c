@@ -1,6 +1,7 @@
 /* The camera of Hill & Kelley's Camera class: set, slide, roll, pitch, yaw,
  * and the ray through an image position. */
 #include "rt/camera.h"
+#include "render/camera.h"
 
 static const double deg = 3.14159265358979323846 / 180.0;
 
@@ -57,14 +58,30 @@ void rt_camera_roll(rt_camera *cam, double degrees)  { if (cam) rotate_pair(&cam
 void rt_camera_pitch(rt_camera *cam, double degrees) { if (cam) rotate_pair(&cam->v, &cam->n, degrees); }
 void rt_camera_yaw(rt_camera *cam, double degrees)   { if (cam) rotate_pair(&cam->n, &cam->u, degrees); }
 
-rt_ray rt_camera_ray(const rt_camera *cam, int width, int height, double x, double y)
+void rt__camera_prepare(const rt_camera *cam, int width, int height, rt__camera_frame *f)
 {
-    double H = tan(0.5 * cam->view_angle * deg), W = H * cam->aspect;
-    double a = W * (2.0 * x / width - 1.0), b = H * (1.0 - 2.0 * y / height);
+    f->cam = cam;
+    f->H = tan(0.5 * cam->view_angle * deg);
+    f->W = f->H * cam->aspect;
+    f->width = width;
+    f->height = height;
+}
+
+rt_ray rt__camera_frame_ray(const rt__camera_frame *f, double x, double y)
+{
+    const rt_camera *cam = f->cam;
+    double a = f->W * (2.0 * x / f->width - 1.0), b = f->H * (1.0 - 2.0 * y / f->height);
     rt_vec3 d = rt_vec3_neg(cam->n);
     d = rt_vec3_add_scaled(d, cam->u, a);
     d = rt_vec3_add_scaled(d, cam->v, b);
     return rt_ray_make(cam->eye, d);
+}
+
+rt_ray rt_camera_ray(const rt_camera *cam, int width, int height, double x, double y)
+{
+    rt__camera_frame f;
+    rt__camera_prepare(cam, width, height, &f);
+    return rt__camera_frame_ray(&f, x, y);
 }
 
 rt_ray rt_camera_pixel_ray(const rt_camera *cam, int width, int height, int row, int col)

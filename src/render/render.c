@@ -8,6 +8,7 @@
 #include "rt/render.h"
 #include "scene/scene.h"
 #include "shading/shade.h"
+#include "render/camera.h"
 #ifdef RT_HAVE_THREADS
 #include <pthread.h>
 #endif
@@ -52,7 +53,7 @@ static rt_status check(const rt_scene *scene, const rt_camera *cam,
 /* The shared state of one render. */
 typedef struct job {
     const rt_scene *scene;
-    const rt_camera *cam;
+    rt__camera_frame frame;
     const rt_render_options *o;
     float *rgb;
     int tile;                 /* tile side in pixels, whole blocks          */
@@ -89,8 +90,7 @@ static long long render_tile(const job *j, int k, rt__trace *tr)
         if (py1 > y1) py1 = y1;
         for (bx = x0 / B; bx <= (x1 - 1) / B; bx++) {
             int px0 = bx * B, px1 = px0 + B, x, y;
-            rt_ray ray = rt_camera_ray(j->cam, o->width, o->height,
-                                       bx * B + 0.5 * B, by * B + 0.5 * B);
+            rt_ray ray = rt__camera_frame_ray(&j->frame, bx * B + 0.5 * B, by * B + 0.5 * B);
             rt_color c = rt__shade(j->scene, &ray, tr);
             if (px0 < x0) px0 = x0;
             if (px1 > x1) px1 = x1;
@@ -204,7 +204,7 @@ rt_status rt_render(const rt_scene *scene, const rt_camera *cam,
         return st;
     memset(&j, 0, sizeof j);
     j.scene = scene;
-    j.cam = cam;
+    rt__camera_prepare(cam, o->width, o->height, &j.frame);
     j.o = o;
     j.rgb = rgb;
     /* whole blocks per tile, so no block is shaded twice */

@@ -28,22 +28,40 @@ typedef struct rt__bvh {
 RT_INTERNAL rt_status rt__bvh_build(rt__bvh *bvh, const rt_box *boxes, size_t n);
 RT_INTERNAL void rt__bvh_release(rt__bvh *bvh);
 
-/* The slab test of `node` against the ray start `o` and reciprocal direction
- * `inv` over [0, tmax]: returns the entry time or +inf on a miss.  The far
- * time is widened by RT_BVH_SLAB_SLACK so that rounding in the slab
- * arithmetic never drops a hit that lies on the box (Ize, "Robust BVH Ray
- * Traversal", JCGT 2013; pbrt's 1 + 2γ₃). */
-#define RT_BVH_SLAB_SLACK (1.0 + 6.0 * 1.1102230246251565e-16)
-static inline double rt__bvh_enter(const rt__bvh_node *n, const double o[3],
-                                   const double inv[3], double tmax)
+/* A ray prepared for slab tests: start, reciprocal direction, and for each
+ * axis which of lo/hi is met first (an index into the node's lo/hi floats
+ * seen as one array of 6). */
+typedef struct rt__bvh_ray {
+    double o[3], inv[3];
+    int near[3], far[3];
+} rt__bvh_ray;
+
+static inline void rt__bvh_ray_init(rt__bvh_ray *r, rt_vec3 start, rt_vec3 dir)
 {
+    double d[3];
+    int a;
+    r->o[0] = start.x; r->o[1] = start.y; r->o[2] = start.z;
+    d[0] = dir.x; d[1] = dir.y; d[2] = dir.z;
+    for (a = 0; a < 3; a++) {
+        r->inv[a] = 1.0 / d[a];
+        r->near[a] = r->inv[a] < 0 ? 3 + a : a;
+        r->far[a] = r->inv[a] < 0 ? a : 3 + a;
+    }
+}
+
+/* The slab test of `node` over [0, tmax]: returns the entry time, or +inf
+ * on a miss.  The far time is widened by RT_BVH_SLAB_SLACK so that rounding
+ * in the slab arithmetic never drops a hit that lies on the box (Ize,
+ * "Robust BVH Ray Traversal", JCGT 2013; pbrt's 1 + 2γ₃). */
+#define RT_BVH_SLAB_SLACK (1.0 + 6.0 * 1.1102230246251565e-16)
+static inline double rt__bvh_enter(const rt__bvh_node *n, const rt__bvh_ray *r, double tmax)
+{
+    const float *f = n->lo;    /* lo[0..2] then hi[0..2] */
     double t0 = 0, t1 = tmax;
     int a;
     for (a = 0; a < 3; a++) {
-        double tn = (n->lo[a] - o[a]) * inv[a];
-        double tf = (n->hi[a] - o[a]) * inv[a];
-        if (tn > tf) { double t = tn; tn = tf; tf = t; }
-        tf *= RT_BVH_SLAB_SLACK;
+        double tn = (f[r->near[a]] - r->o[a]) * r->inv[a];
+        double tf = (f[r->far[a]] - r->o[a]) * r->inv[a] * RT_BVH_SLAB_SLACK;
         /* NaN (0 · ∞ for a ray in a slab plane) constrains nothing */
         if (tn > t0) t0 = tn;
         if (tf < t1) t1 = tf;

@@ -19,6 +19,7 @@ static rt_status object_new(rt_shape_kind kind, double param, unsigned flags,
     o->casts_shadow = 1;
     o->ctm = rt_mat4_identity();
     o->inv = o->ctm;
+    o->similarity = 1;
     rt_material_init(&o->material);
     *out = o;
     return RT_OK;
@@ -68,6 +69,14 @@ rt_shape_kind rt_object_shape(const rt_object *obj)
     return obj ? obj->kind : RT_SHAPE_SPHERE;
 }
 
+/* translation + uniform scale, exactly */
+static int is_similarity(const rt_mat4 *m)
+{
+    return m->m[0][1] == 0 && m->m[0][2] == 0 && m->m[1][0] == 0 && m->m[1][2] == 0 &&
+           m->m[2][0] == 0 && m->m[2][1] == 0 && m->m[0][0] == m->m[1][1] &&
+           m->m[1][1] == m->m[2][2];
+}
+
 rt_status rt_object_set_transform(rt_object *obj, const rt_mat4 *ctm)
 {
     rt_mat4 inv;
@@ -81,6 +90,7 @@ rt_status rt_object_set_transform(rt_object *obj, const rt_mat4 *ctm)
         return st;
     obj->ctm = *ctm;
     obj->inv = inv;
+    obj->similarity = is_similarity(ctm);
     return RT_OK;
 }
 

@@ -13,6 +13,8 @@ struct rt_object {
     int owned;             /* belongs to a scene                            */
     int frozen;            /* its scene is committed                        */
     int casts_shadow;      /* blocks shadow feelers (default 1)             */
+    int similarity;        /* CTM = translate(ctm[.][3]) · scale(ctm[0][0]):
+                              the generic ray is (S − T)/s, c/s             */
     rt_mat4 ctm;           /* M                                             */
     rt_mat4 inv;           /* M⁻¹, cached by rt_object_set_transform        */
     rt_material material;
@@ -24,6 +26,14 @@ struct rt_object {
 /* The world ray in the object's generic coordinates (same t). */
 static inline rt_ray rt__object_generic_ray(const rt_object *o, const rt_ray *world)
 {
+    if (o->similarity) {
+        /* fewer operations, and one rounding less than the matrix form */
+        double k = o->inv.m[0][0];
+        return rt_ray_make(rt_vec3_make((world->start.x - o->ctm.m[0][3]) * k,
+                                        (world->start.y - o->ctm.m[1][3]) * k,
+                                        (world->start.z - o->ctm.m[2][3]) * k),
+                           rt_vec3_scale(world->dir, k));
+    }
     return rt_ray_make(rt_mat4_transform_point(&o->inv, world->start),
                        rt_mat4_transform_dir(&o->inv, world->dir));
 }

@@ -1,6 +1,7 @@
 /* rt_scene: the object and light lists, commit, closest-hit and shadow queries. */
 #include <string.h>
 #include "scene/scene.h"
+#include "shapes/sphere.h"
 
 static int is_black(rt_color c) { return !(c.r > 0 || c.g > 0 || c.b > 0); }
 
@@ -265,6 +266,22 @@ static void closest_test(const rt_object *o, const rt_ray *ray, rt__trace *tr, c
             c->object = o;
             c->is_boolean = 1;
         }
+    } else if (o->kind == RT_SHAPE_SPHERE) {
+        /* the cheap part first: the times; the record only for a new best */
+        rt_ray g = rt__object_generic_ray(o, ray);
+        double t0, t1, t;
+        tr->stats.shape_tests[RT_SHAPE_SPHERE]++;
+        if (!rt__sphere_roots(&g, &t0, &t1))
+            return;
+        t = t0 > 0 ? t0 : t1;
+        if (t > 0 && t < c->hit.t) {
+            c->hit.t = t;
+            c->hit.is_entering = t0 > 0;
+            c->hit.surface = 0;
+            c->hit.normal = rt_ray_at(&g, t);
+            c->object = o;
+            c->is_boolean = 0;
+        }
     } else {
         rt_hitinfo hits[RT_MAX_SHAPE_HITS];
         rt_ray g = rt__object_generic_ray(o, ray);
@@ -278,11 +295,6 @@ static void closest_test(const rt_object *o, const rt_ray *ray, rt__trace *tr, c
     }
 }
 
-static void ray_setup(const rt_ray *ray, double o[3], double inv[3])
-{
-    o[0] = ray->start.x; o[1] = ray->start.y; o[2] = ray->start.z;
-    inv[0] = 1.0 / ray->dir.x; inv[1] = 1.0 / ray->dir.y; inv[2] = 1.0 / ray->dir.z;
-}
 
 int rt__scene_closest(const rt_scene *s, const rt_ray *ray, rt_hitinfo *hit, rt__trace *tr)
 {
@@ -294,31 +306,47 @@ int rt__scene_closest(const rt_scene *s, const rt_ray *ray, rt_hitinfo *hit, rt_
     for (i = 0; i < s->loose_count; i++)
         closest_test(s->loose[i], ray, tr, &c);
     if (s->bvh.node_count > 0) {
-        /* front to back: the near child first, skipping nodes entered
-         * beyond the closest hit so far */
-        uint32_t stack[RT_BVH_MAX_DEPTH];
+        /* Front to back: at an inner node both children are tested and the
+         * nearer entered first; the farther waits on the stack with its
+         * entry time and is dropped if a closer hit has been found since. */
+        struct { uint32_t node; double t; } stack[RT_BVH_MAX_DEPTH];
+        const rt__bvh_node *nodes = s->bvh.nodes;
         int sp = 0;
         uint32_t node = 0;
-        double o[3], inv[3];
-        ray_setup(ray, o, inv);
-        for (;;) {
-            const rt__bvh_node *n = &s->bvh.nodes[node];
-            if (rt__bvh_enter(n, o, inv, c.hit.t) < c.hit.t) {
-                if (n->count > 0) {
-                    uint32_t k;
-                    for (k = 0; k < n->count; k++)
-                        closest_test(s->bvh_objects[n->index + k], ray, tr, &c);
-                } else {
-                    uint32_t near = node + 1, far = n->index;
-                    if (inv[n->axis] < 0) { uint32_t t = near; near = far; far = t; }
-                    stack[sp++] = far;
-                    node = near;
+        rt__bvh_ray br;
+        rt__bvh_ray_init(&br, ray->start, ray->dir);
+        if (rt__bvh_enter(&nodes[0], &br, c.hit.t) == INFINITY)
+            sp = -1;
+        while (sp >= 0) {
+            const rt__bvh_node *n = &nodes[node];
+            if (n->count > 0) {
+                uint32_t k;
+                for (k = 0; k < n->count; k++)
+                    closest_test(s->bvh_objects[n->index + k], ray, tr, &c);
+            } else {
+                uint32_t l = node + 1, r = n->index;
+                double tl = rt__bvh_enter(&nodes[l], &br, c.hit.t);
+                double tr_ = rt__bvh_enter(&nodes[r], &br, c.hit.t);
+                if (tl < INFINITY && tr_ < INFINITY) {
+                    if (tr_ < tl) { uint32_t u = l; double v = tl; l = r; tl = tr_; r = u; tr_ = v; }
+                    stack[sp].node = r;
+                    stack[sp].t = tr_;
+                    sp++;
+                    node = l;
                     continue;
                 }
+                if (tl < INFINITY) { node = l; continue; }
+                if (tr_ < INFINITY) { node = r; continue; }
             }
-            if (sp == 0)
-                break;
-            node = stack[--sp];
+            /* pop the nearest waiting node still in front of the best hit */
+            for (;;) {
+                if (--sp < 0)
+                    break;
+                if (stack[sp].t < c.hit.t) {
+                    node = stack[sp].node;
+                    break;
+                }
+            }
         }
     }
     if (c.object == NULL)
@@ -389,11 +417,11 @@ int rt__scene_shadow(const rt_scene *s, const rt_ray *ray, rt__trace *tr, rt_col
         uint32_t stack[RT_BVH_MAX_DEPTH];
         int sp = 0;
         uint32_t node = 0;
-        double o[3], inv[3];
-        ray_setup(ray, o, inv);
+        rt__bvh_ray br;
+        rt__bvh_ray_init(&br, ray->start, ray->dir);
         for (;;) {
             const rt__bvh_node *n = &s->bvh.nodes[node];
-            if (rt__bvh_enter(n, o, inv, 1.0) < 1.0) {
+            if (rt__bvh_enter(n, &br, 1.0) < INFINITY) {
                 if (n->count > 0) {
                     uint32_t k;
                     for (k = 0; k < n->count; k++)

@@ -1,5 +1,6 @@
 /* The generic unit sphere x² + y² + z² = 1. */
 #include "rt/shapes.h"
+#include "shapes/sphere.h"
 
 /* S·S − 1 to a few ulps of the result even when S lies near the sphere and
  * the difference cancels: the products are split exactly with fma and the
@@ -26,13 +27,12 @@ static double norm2_minus_one_accurate(rt_vec3 S)
  * 1 − |l|² formed as (1 − |l|)(1 + |l|), which keeps full relative accuracy
  * near tangency; the two roots are then c/q and q/a (no cancellation).
  */
-int rt_sphere_hit(const rt_ray *ray, rt_hitinfo hits[RT_SPHERE_MAX_HITS])
+int rt__sphere_roots(const rt_ray *ray, double *t0_out, double *t1_out)
 {
     const rt_vec3 S = ray->start, c = ray->dir;
     double a = rt_vec3_dot(c, c);
     double b, k, disc, q, t0, t1, len_l, cc;
     rt_vec3 l;
-    int n = 0;
 
     if (!(a > 0) || !isfinite(a))
         return 0;
@@ -55,6 +55,17 @@ int rt_sphere_hit(const rt_ray *ray, rt_hitinfo hits[RT_SPHERE_MAX_HITS])
         t1 = q / a;
     }
     if (t0 > t1) { double tmp = t0; t0 = t1; t1 = tmp; }
+    *t0_out = t0;
+    *t1_out = t1;
+    return 1;
+}
+
+int rt_sphere_hit(const rt_ray *ray, rt_hitinfo hits[RT_SPHERE_MAX_HITS])
+{
+    double t0, t1;
+    int n = 0;
+    if (!rt__sphere_roots(ray, &t0, &t1))
+        return 0;
     if (t0 > 0) {
         hits[n].t = t0;
         hits[n].is_entering = 1;
