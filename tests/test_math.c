@@ -49,6 +49,20 @@ static void mat4_singular_matrix_is_refused_and_output_untouched(void **state)
     assert_int_equal(rt_mat4_inverse(&r, &out), RT_ERR_SINGULAR_MATRIX);
 }
 
+static void mat4_ill_conditioned_but_regular_matrix_is_inverted(void **state)
+{
+    /* condition 1e10: still invertible, residual about κ ε */
+    rt_mat4 s = rt_mat4_scale(rt_vec3_make(1e-5, 1, 1e5));
+    rt_mat4 r = rt_mat4_rotate(rt_vec3_make(1, 2, 3), 0.4), rs = rt_mat4_mul(&r, &s), inv, p;
+    (void)state;
+    assert_int_equal(rt_mat4_inverse(&rs, &inv), RT_OK);
+    p = rt_mat4_mul(&rs, &inv);
+    assert_true(max_dev_from_identity(&p) < 1e10 * 64 * DBL_EPSILON);
+    /* condition 1e15 is past RT_MAX_CONDITION: refused */
+    s = rt_mat4_scale(rt_vec3_make(1e-8, 1, 1e7));
+    assert_int_equal(rt_mat4_inverse(&s, &inv), RT_ERR_SINGULAR_MATRIX);
+}
+
 static void mat4_non_finite_or_projective_matrix_is_refused(void **state)
 {
     rt_mat4 m = rt_mat4_identity(), out;
@@ -111,6 +125,7 @@ int main(void)
         cmocka_unit_test(mat4_inverse_times_matrix_is_identity),
         cmocka_unit_test(mat4_inverse_of_tiny_well_conditioned_matrix_is_accepted),
         cmocka_unit_test(mat4_singular_matrix_is_refused_and_output_untouched),
+        cmocka_unit_test(mat4_ill_conditioned_but_regular_matrix_is_inverted),
         cmocka_unit_test(mat4_non_finite_or_projective_matrix_is_refused),
         cmocka_unit_test(mat4_rotate_quarter_turn_is_exact),
         cmocka_unit_test(mat4_rotate_with_zero_axis_gives_nan),

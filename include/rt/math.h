@@ -76,8 +76,9 @@ RT_API rt_mat4 rt_mat4_transpose(const rt_mat4 *a);
 /* Inverts the affine matrix `a` into `*out`.
  * Returns RT_ERR_INVALID_ARGUMENT for NULL pointers or a last row that is not
  * (0 0 0 1), RT_ERR_NOT_FINITE for NaN/Inf entries, RT_ERR_SINGULAR_MATRIX
- * when the 3x3 part is singular relative to its own scale.  `*out` is
- * written only on RT_OK.  `out` may alias `a`. */
+ * when the 3x3 part is singular or its condition number ‖A‖∞‖A⁻¹‖∞ exceeds
+ * about 7e13 (1/(64 ε)).  Scale alone never makes a matrix singular.
+ * `*out` is written only on RT_OK.  `out` may alias `a`. */
 RT_API rt_status rt_mat4_inverse(const rt_mat4 *a, rt_mat4 *out);
 RT_API rt_mat4 rt_mat4_translate(rt_vec3 offset);
 RT_API rt_mat4 rt_mat4_scale(rt_vec3 factors);

@@ -31,19 +31,22 @@ rt_mat4 rt_mat4_transpose(const rt_mat4 *a)
 
 /*
  * Inverse of the affine matrix [A t; 0 1] = [A⁻¹  −A⁻¹t; 0 1], with A⁻¹ by
- * the adjugate (cofactors) over the determinant.  The cofactor form is exact
- * for the rotations/scales/translations rt builds and costs one division.
- * Singularity is judged relative to the matrix's own scale: |det| must exceed
- * a few ulps of the product of the row norms (Hadamard's bound), so a
- * uniformly tiny but well-conditioned matrix (scale 1e-6) is accepted and a
- * rank-deficient one of any scale is refused.
+ * Gauss–Jordan elimination with partial pivoting.  Measured against the
+ * adjugate formula (tools/numerics/inverse_residual.c, docs/numerics.md) it
+ * keeps ‖M·M⁻¹ − I‖ 5–20× smaller once the condition number passes 1e4,
+ * and equal below.
+ * Singularity is judged by the condition number: A is refused when
+ * κ∞(A) = ‖A‖∞‖A⁻¹‖∞ exceeds RT_MAX_CONDITION, where the inverse would have
+ * no correct digits left to speak of.  A uniformly tiny but well-conditioned
+ * matrix (scale 1e-6) is accepted, a rank-deficient one of any scale refused.
  */
+#define RT_MAX_CONDITION (1.0 / (64 * DBL_EPSILON))   /* ≈ 7e13 */
+
 rt_status rt_mat4_inverse(const rt_mat4 *a, rt_mat4 *out)
 {
-    const double (*m)[4];
-    double c[3][3], det, bound, r0, r1, r2, inv_det;
+    double g[3][6], na = 0, ni = 0;
     rt_mat4 r;
-    int i, j;
+    int i, j, k;
 
     if (a == NULL || out == NULL)
         return RT_ERR_INVALID_ARGUMENT;
@@ -53,37 +56,52 @@ rt_status rt_mat4_inverse(const rt_mat4 *a, rt_mat4 *out)
                 return RT_ERR_NOT_FINITE;
     if (a->m[3][0] != 0 || a->m[3][1] != 0 || a->m[3][2] != 0 || a->m[3][3] != 1)
         return RT_ERR_INVALID_ARGUMENT;
-    m = a->m;
 
-    /* cofactors of the 3x3 part, c[i][j] = cofactor of m[i][j] */
-    c[0][0] = m[1][1] * m[2][2] - m[1][2] * m[2][1];
-    c[0][1] = m[1][2] * m[2][0] - m[1][0] * m[2][2];
-    c[0][2] = m[1][0] * m[2][1] - m[1][1] * m[2][0];
-    c[1][0] = m[0][2] * m[2][1] - m[0][1] * m[2][2];
-    c[1][1] = m[0][0] * m[2][2] - m[0][2] * m[2][0];
-    c[1][2] = m[0][1] * m[2][0] - m[0][0] * m[2][1];
-    c[2][0] = m[0][1] * m[1][2] - m[0][2] * m[1][1];
-    c[2][1] = m[0][2] * m[1][0] - m[0][0] * m[1][2];
-    c[2][2] = m[0][0] * m[1][1] - m[0][1] * m[1][0];
-    det = m[0][0] * c[0][0] + m[0][1] * c[0][1] + m[0][2] * c[0][2];
-
-    r0 = sqrt(m[0][0] * m[0][0] + m[0][1] * m[0][1] + m[0][2] * m[0][2]);
-    r1 = sqrt(m[1][0] * m[1][0] + m[1][1] * m[1][1] + m[1][2] * m[1][2]);
-    r2 = sqrt(m[2][0] * m[2][0] + m[2][1] * m[2][1] + m[2][2] * m[2][2]);
-    bound = r0 * r1 * r2;
-    /* 16 ulps of the Hadamard bound: below that the determinant is rounding
-     * noise and the "inverse" would be meaningless. */
-    if (!(fabs(det) > 16.0 * DBL_EPSILON * bound) || !isfinite(1.0 / det))
+    for (i = 0; i < 3; i++) {
+        double row = fabs(a->m[i][0]) + fabs(a->m[i][1]) + fabs(a->m[i][2]);
+        if (row > na) na = row;
+        for (j = 0; j < 3; j++) {
+            g[i][j] = a->m[i][j];
+            g[i][j + 3] = i == j;
+        }
+    }
+    for (k = 0; k < 3; k++) {
+        int p = k;
+        double piv;
+        for (i = k + 1; i < 3; i++)
+            if (fabs(g[i][k]) > fabs(g[p][k]))
+                p = i;
+        if (g[p][k] == 0)
+            return RT_ERR_SINGULAR_MATRIX;
+        for (j = 0; j < 6; j++) {
+            double t = g[k][j];
+            g[k][j] = g[p][j];
+            g[p][j] = t;
+        }
+        piv = g[k][k];
+        for (j = k; j < 6; j++)
+            g[k][j] /= piv;
+        for (i = 0; i < 3; i++) {
+            double f = g[i][k];
+            if (i == k || f == 0)
+                continue;
+            for (j = k; j < 6; j++)
+                g[i][j] -= f * g[k][j];
+        }
+    }
+    r = rt_mat4_identity();
+    for (i = 0; i < 3; i++) {
+        double row = 0;
+        for (j = 0; j < 3; j++) {
+            r.m[i][j] = g[i][j + 3];
+            row += fabs(r.m[i][j]);
+        }
+        if (row > ni) ni = row;
+    }
+    if (!(na * ni <= RT_MAX_CONDITION))
         return RT_ERR_SINGULAR_MATRIX;
-
-    inv_det = 1.0 / det;
     for (i = 0; i < 3; i++)
-        for (j = 0; j < 3; j++)
-            r.m[i][j] = c[j][i] * inv_det;   /* adjugate = cofactorsᵀ */
-    for (i = 0; i < 3; i++)
-        r.m[i][3] = -(r.m[i][0] * m[0][3] + r.m[i][1] * m[1][3] + r.m[i][2] * m[2][3]);
-    r.m[3][0] = r.m[3][1] = r.m[3][2] = 0;
-    r.m[3][3] = 1;
+        r.m[i][3] = -(r.m[i][0] * a->m[0][3] + r.m[i][1] * a->m[1][3] + r.m[i][2] * a->m[2][3]);
     for (i = 0; i < 3; i++)
         for (j = 0; j < 4; j++)
             if (!isfinite(r.m[i][j]))

@@ -47,6 +47,7 @@ rt_status rt_object_create_csg(rt_csg_op op, rt_object *a, rt_object *b, rt_obje
     o->ctm = rt_mat4_identity();
     o->inv = o->ctm;
     o->similarity = 1;
+    o->cond = o->world_cond = 1;
     rt_material_init(&o->material);
     o->op = op;
     o->a = a;

@@ -20,6 +20,7 @@ static rt_status object_new(rt_shape_kind kind, double param, unsigned flags,
     o->ctm = rt_mat4_identity();
     o->inv = o->ctm;
     o->similarity = 1;
+    o->cond = o->world_cond = 1;
     rt_material_init(&o->material);
     *out = o;
     return RT_OK;
@@ -69,6 +70,21 @@ rt_shape_kind rt_object_shape(const rt_object *obj)
     return obj ? obj->kind : RT_SHAPE_SPHERE;
 }
 
+/* ‖A‖∞ ‖A⁻¹‖∞ (max row sums) of the 3×3 parts: how much the round trip
+ * world → generic → world can magnify rounding errors. */
+static double condition(const rt_mat4 *m, const rt_mat4 *inv)
+{
+    double na = 0, ni = 0;
+    int i;
+    for (i = 0; i < 3; i++) {
+        double ra = fabs(m->m[i][0]) + fabs(m->m[i][1]) + fabs(m->m[i][2]);
+        double ri = fabs(inv->m[i][0]) + fabs(inv->m[i][1]) + fabs(inv->m[i][2]);
+        if (ra > na) na = ra;
+        if (ri > ni) ni = ri;
+    }
+    return na * ni;
+}
+
 /* translation + uniform scale, exactly */
 static int is_similarity(const rt_mat4 *m)
 {
@@ -91,6 +107,8 @@ rt_status rt_object_set_transform(rt_object *obj, const rt_mat4 *ctm)
     obj->ctm = *ctm;
     obj->inv = inv;
     obj->similarity = is_similarity(ctm);
+    obj->cond = condition(ctm, &inv);
+    obj->world_cond = obj->cond;
     return RT_OK;
 }
 

@@ -13,6 +13,9 @@ struct rt_object {
     int owned;             /* belongs to a scene                            */
     int frozen;            /* its scene is committed                        */
     int casts_shadow;      /* blocks shadow feelers (default 1)             */
+    double cond;           /* ‖A‖∞‖A⁻¹‖∞ of the CTM's 3×3 part A            */
+    double world_cond;     /* product of cond along the CSG chain to the
+                              world, set at scene commit                    */
     int similarity;        /* CTM = translate(ctm[.][3]) · scale(ctm[0][0]):
                               the generic ray is (S − T)/s, c/s             */
     rt_mat4 ctm;           /* M                                             */

@@ -218,6 +218,16 @@ done:
     return st;
 }
 
+/* Each leaf's world_cond: the condition numbers multiplied down its chain. */
+static void set_world_cond(rt_object *o, double parent)
+{
+    o->world_cond = parent * o->cond;
+    if (o->kind == RT_SHAPE_BOOLEAN) {
+        set_world_cond(o->a, o->world_cond);
+        set_world_cond(o->b, o->world_cond);
+    }
+}
+
 static int any_transparent(const rt_object *o)
 {
     if (o->kind == RT_SHAPE_BOOLEAN)
@@ -239,6 +249,7 @@ rt_status rt_scene_commit(rt_scene *scene)
     scene->has_transparency = 0;
     for (i = 0; i < scene->object_count; i++) {
         scene->objects[i]->frozen = 1;
+        set_world_cond(scene->objects[i], 1);
         if (any_transparent(scene->objects[i]))
             scene->has_transparency = 1;
     }

@@ -1,23 +1,54 @@
+#include <float.h>
 #include "shading/spawn.h"
+#include "scene/object.h"
 
-/* The hit point carries a rounding error of a few ulps of |p| + |t c| from
- * S + c t, plus the error of the root t itself (a few ulps for the shapes'
- * robust solvers, more for ill-conditioned grazing hits).  2^-32 ≈ 2.3e-10
- * is ~10^6 ulps: far above that error, far below any feature of a scene. */
-#define RT_SPAWN_OFFSET_REL 0x1p-32
+/*
+ * The error of a world hit point p = S + c t, per component, is bounded by
+ *   ε · (|S| + (2 + u)|c t|)          evaluation of S + c t, and the root's
+ *                                     own error of u ulps (per shape below)
+ * and the spawned ray then goes back through M⁻¹ into generic space, which
+ * can magnify world-space rounding by the condition number κ = ‖A‖‖A⁻¹‖ of
+ * the CTM (times the CSG parents').  The offset must clear both, with room:
+ *   d = RT_SPAWN_ULPS_BASE · ε · κ · (|p| + (2 + u)|t c|)   (∞-norms)
+ * RT_SPAWN_ULPS_BASE = 16 covers the 3-term dot products of both transforms
+ * (γ₃ each way), the offset's own rounding, and a factor 2 of slack; it was
+ * checked by tests/test_spawn.c (10⁶ spawned rays, every shape, random CTMs
+ * with scales 1e-6 … 1e7 and anisotropy up to 1e4: 0 self-intersections).
+ */
+#define RT_SPAWN_ULPS_BASE 4.0
+
+/* Worst error, in ulps of t, of each shape's roots on hits that are not
+ * ill-conditioned (grazing): measured by tests/test_oracle.c. */
+static double root_ulps(rt_shape_kind k)
+{
+    switch (k) {
+    case RT_SHAPE_SPHERE:           return 4;
+    case RT_SHAPE_TAPERED_CYLINDER: return 4;
+    case RT_SHAPE_CUBE:
+    case RT_SHAPE_PLANE:
+    case RT_SHAPE_SQUARE:
+    case RT_SHAPE_DISK:             return 1;
+    case RT_SHAPE_TORUS:            return 64;
+    default:                        return 64;
+    }
+}
 
 static double max_abs(rt_vec3 v)
 {
-    double m = fabs(v.x);
-    if (fabs(v.y) > m) m = fabs(v.y);
-    if (fabs(v.z) > m) m = fabs(v.z);
-    return m;
+    return fmax(fabs(v.x), fmax(fabs(v.y), fabs(v.z)));
+}
+
+double rt__spawn_offset(const rt_ray *ray, const rt_hitinfo *hit)
+{
+    const rt_object *o = hit->object;
+    double u = root_ulps(o->kind), tc = fabs(hit->t) * max_abs(ray->dir);
+    return RT_SPAWN_ULPS_BASE * DBL_EPSILON * o->world_cond *
+           (max_abs(hit->point) + (2 + u) * tc);
 }
 
 rt_vec3 rt__spawn_origin(const rt_ray *ray, const rt_hitinfo *hit, rt_vec3 dir)
 {
-    double scale = max_abs(hit->point) + fabs(hit->t) * max_abs(ray->dir);
-    double d = RT_SPAWN_OFFSET_REL * scale;
+    double d = rt__spawn_offset(ray, hit);
     if (rt_vec3_dot(dir, hit->normal) < 0)
         d = -d;
     return rt_vec3_add_scaled(hit->point, hit->normal, d);

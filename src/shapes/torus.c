@@ -13,12 +13,16 @@
  *     split [lo, hi] into pieces where F' is monotonic; F' has at most one
  *     root per piece (safeguarded Newton).  The critical points of F split
  *     [lo, hi] into pieces where F is monotonic: one root per sign change.
+ *     F is convex or concave on each piece of F'', so the search for F's
+ *     extremum there stops early at any point where F is surely on the far
+ *     side of zero from the piece's ends: it already separates two roots.
  *  4. Signs are taken from F only when |F| exceeds its rounding-error bound;
  *     otherwise from the tube function G = (ρ − 1)² + z² − r² (ρ² = x² + y²),
  *     which has the same sign as F (F = G·H with H = (ρ + 1)² + z² − r² > 0)
  *     but is accurate to ~r·ulp instead of ~ulp: it decides near-tangent rays
  *     on thin tori, where F's value drowns in its own rounding.
- *  5. Refine each bracketed root by safeguarded Newton on F, then polish it by
+ *  5. Refine each bracketed root by safeguarded Halley on F (first guess: the
+ *     local quadratic or pure-quartic model at a bracket end), then polish it by
  *     one Newton step on G along the *original* ray S + c t (G's zero is
  *     accurate in position to ~ulp for every r; F's only to ~ulp / r).
  *
@@ -127,10 +131,48 @@ static double first_guess(double a, double b, double fa, double fb,
     return x;
 }
 
+/* First guess for the root of F in [a, b] (F of sign sa at a, −sa at b):
+ * the nearest root, on the bracket's side, of the local quadratic model
+ * F(e) + F'(e) h + F''(e) h² / 2 at the end e with the smaller |F| (both
+ * ends are usually critical points or near them; the model is excellent on
+ * thin tori, where F ≈ 4 G is nearly quadratic across the tube) or of the
+ * model F(e) + h⁴, whichever is nearer; regula falsi, then the midpoint,
+ * when neither has a root inside. */
+static double root_guess(double a, double b, const double fa[3],
+                         const double fb[3])
+{
+    int from_a = fabs(fa[0]) <= fabs(fb[0]);
+    const double *fe = from_a ? fa : fb;
+    double e = from_a ? a : b, dir = from_a ? 1.0 : -1.0, x = a - 1.0;
+    double disc = fe[1] * fe[1] - 2.0 * fe[0] * fe[2];
+    if (disc >= 0.0) {
+        double w = -(fe[1] + copysign(sqrt(disc), fe[1]));
+        double h1 = w / fe[2], h2 = 2.0 * fe[0] / w;   /* the two roots */
+        double h = h1 * dir > 0.0 ? h1 : h2;
+        if (h2 * dir > 0.0 && fabs(h2) < fabs(h))
+            h = h2;
+        x = e + h;
+    }
+    if (fe[0] < 0.0) {
+        /* the pure quartic model F(e) + h⁴ (4th-order contact, e.g. a ray
+         * tangent to the top circle, where the quadratic one fails): the
+         * nearer of the two guesses */
+        double h4 = sqrt(sqrt(-fe[0]));
+        if (!(x > a && x < b) || h4 < fabs(x - e))
+            x = e + dir * h4;
+    }
+    if (!(x > a && x < b))
+        x = a + (b - a) * (fa[0] / (fa[0] - fb[0]));
+    if (!(x > a && x < b))
+        x = 0.5 * (a + b);
+    return x;
+}
+
 /* A root of F'(u) = 4u³ + 2pu + q in [a, b], F' of sign sa at a; fa, fb the
  * values of F' there; crit_a/b: the end is a root of F''.  Halley. */
 static double crit_refine(const torus_line *L, double a, double b, int sa,
-                          double fa, double fb, int crit_a, int crit_b)
+                          double fa, double fb, int crit_a, int crit_b,
+                          int convex)
 {
     double x = first_guess(a, b, fa, fb, 24.0 * a, 24.0 * b, crit_a, crit_b);
     int fell = 0;
@@ -139,13 +181,22 @@ static double crit_refine(const torus_line *L, double a, double b, int sa,
         double f = (4.0 * x2 + 2.0 * L->p) * x + L->q;
         double f1 = 12.0 * x2 + 2.0 * L->p;
         double f2 = 24.0 * x;
-        double xn;
+        double xn, xh, d1, d2, eb, fv = quartic(L, x, &d1, &d2, &eb);
         if (f == 0.0)
             return x;
+        /* F surely on the far side of zero from the piece's ends: x already
+         * separates the piece's two roots (F is convex or concave on it) */
+        if (convex ? fv < -eb : fv > eb)
+            return x;
         if ((f > 0) == (sa > 0)) { a = x; fa = f; } else { b = x; fb = f; }
-        xn = fallback_iterate(x - 2.0 * f * f1 / (2.0 * f1 * f1 - f * f2),
-                              a, b, fa, fb, &fell);
-        if (fabs(xn - x) <= TORUS_STEP_STOP)
+        xh = x - 2.0 * f * f1 / (2.0 * f1 * f1 - f * f2);
+        xn = fallback_iterate(xh, a, b, fa, fb, &fell);
+        /* converged: a small step that was Halley's own (not a fallback),
+         * taken where Halley's correction term is tame (|f f''| <= f'²;
+         * where F is flat, e.g. at 4th-order contact, a tiny Halley step
+         * says nothing about the distance to the root) */
+        if (xn == xh && fabs(xn - x) <= TORUS_STEP_STOP &&
+            fabs(f * f2) <= f1 * f1)
             return xn;
         x = xn;
     }
@@ -153,15 +204,16 @@ static double crit_refine(const torus_line *L, double a, double b, int sa,
 }
 
 /* Sign of the torus function at P0 + d u (+1 outside, −1 inside, 0 on);
- * *f = F(u); *noisy = 1 when F was inside its error bound and G decided. */
-static int sign_at(const torus_line *L, double u, double *f, int *noisy)
+ * f[] = F(u), F'(u), F''(u); *noisy = 1 when F was inside its error bound
+ * and G decided. */
+static int sign_at(const torus_line *L, double u, double f[3], int *noisy)
 {
-    double d1, d2, eb, g;
-    *f = quartic(L, u, &d1, &d2, &eb);
-    *noisy = !(fabs(*f) > eb);
-    if (*f > eb)
+    double eb, g;
+    f[0] = quartic(L, u, &f[1], &f[2], &eb);
+    *noisy = !(fabs(f[0]) > eb);
+    if (f[0] > eb)
         return 1;
-    if (*f < -eb)
+    if (f[0] < -eb)
         return -1;
     g = tube_g(L->P0.x + L->d.x * u, L->P0.y + L->d.y * u,
                L->P0.z + L->d.z * u, L->r);
@@ -202,20 +254,24 @@ static double g_refine(const torus_line *L, double a, double b, int sa,
  * at b; fa, fb the computed F there (F is outside its rounding noise at
  * both); crit_a/b: the end is a critical point of F.  Halley. */
 static double root_refine(const torus_line *L, double a, double b, int sa,
-                          double fa, double fb, int crit_a, int crit_b)
+                          const double Fa[3], const double Fb[3])
 {
-    double x = first_guess(a, b, fa, fb, 12.0 * a * a + 2.0 * L->p,
-                           12.0 * b * b + 2.0 * L->p, crit_a, crit_b);
+    double x = root_guess(a, b, Fa, Fb), fa = Fa[0], fb = Fb[0];
     int fell = 0;
     for (int it = 0; it < TORUS_MAX_ITER; it++) {
-        double f1, f2, eb, xn;
+        double f1, f2, eb, xn, xh;
         double f = quartic(L, x, &f1, &f2, &eb);
         if (fabs(f) <= eb)      /* in F's rounding noise: G polishes later */
             return x;
         if ((f > 0) == (sa > 0)) { a = x; fa = f; } else { b = x; fb = f; }
-        xn = fallback_iterate(x - 2.0 * f * f1 / (2.0 * f1 * f1 - f * f2),
-                              a, b, fa, fb, &fell);
-        if (fabs(xn - x) <= TORUS_STEP_STOP)
+        xh = x - 2.0 * f * f1 / (2.0 * f1 * f1 - f * f2);
+        xn = fallback_iterate(xh, a, b, fa, fb, &fell);
+        /* converged: a small step that was Halley's own (not a fallback),
+         * taken where Halley's correction term is tame (|f f''| <= f'²;
+         * where F is flat, e.g. at 4th-order contact, a tiny Halley step
+         * says nothing about the distance to the root) */
+        if (xn == xh && fabs(xn - x) <= TORUS_STEP_STOP &&
+            fabs(f * f2) <= f1 * f1)
             return xn;
         x = xn;
     }
@@ -229,7 +285,7 @@ int rt_torus_hit(double r, const rt_ray *ray, rt_hitinfo hits[RT_TORUS_MAX_HITS]
     rt_vec3 d, P0;
     double len2, inv, icl, t0, e, D2, D, R, h, lo, hi, u_start;
     double A, B, C, rhoc, q0, G0;
-    double pts[6], val[6];
+    double pts[6], val[6][3];
     int sgn[6], noisy[6], np, n = 0, lo_is_start = 0;
 
     if (!(r > 0.0 && r < 1.0))
@@ -335,7 +391,11 @@ int rt_torus_hit(double r, const rt_ray *ray, rt_hitinfo hits[RT_TORUS_MAX_HITS]
                      (cv[i] > 0.0 && cv[i + 1] < 0.0))
                 pts[np++] = crit_refine(&L, cp[i], cp[i + 1],
                                         cv[i] > 0.0 ? 1 : -1, cv[i], cv[i + 1],
-                                        i > 0, i + 1 < nc - 1);
+                                        i > 0, i + 1 < nc - 1,
+                                        /* convex piece: F'' > 0 at its
+                                         * midpoint (off the roots of F'') */
+                                        3.0 * (cp[i] + cp[i + 1]) *
+                                        (cp[i] + cp[i + 1]) + 2.0 * L.p > 0.0);
         }
     }
     pts[np++] = hi;
@@ -343,13 +403,14 @@ int rt_torus_hit(double r, const rt_ray *ray, rt_hitinfo hits[RT_TORUS_MAX_HITS]
     /* 3b. signs at the points.  The ends of [lo, hi] are outside the torus,
      * except lo when it is the ray's start: then ask G at S itself. */
     for (int i = 1; i < np - 1; i++)
-        sgn[i] = sign_at(&L, pts[i], &val[i], &noisy[i]);
+        sgn[i] = sign_at(&L, pts[i], val[i], &noisy[i]);
     {
-        double d1, d2, eb;
-        val[0] = quartic(&L, pts[0], &d1, &d2, &eb);
-        noisy[0] = !(fabs(val[0]) > eb);
-        val[np - 1] = quartic(&L, pts[np - 1], &d1, &d2, &eb);
-        noisy[np - 1] = !(fabs(val[np - 1]) > eb);
+        double eb;
+        val[0][0] = quartic(&L, pts[0], &val[0][1], &val[0][2], &eb);
+        noisy[0] = !(fabs(val[0][0]) > eb);
+        val[np - 1][0] = quartic(&L, pts[np - 1], &val[np - 1][1],
+                                 &val[np - 1][2], &eb);
+        noisy[np - 1] = !(fabs(val[np - 1][0]) > eb);
     }
     sgn[np - 1] = 1;
     if (lo_is_start) {
@@ -379,7 +440,7 @@ int rt_torus_hit(double r, const rt_ray *ray, rt_hitinfo hits[RT_TORUS_MAX_HITS]
                              noisy[last] ? pts[last] : pts[i]);
             else
                 u = root_refine(&L, pts[last], pts[i], sgn[last], val[last],
-                                val[i], last > 0, i < np - 1);
+                                val[i]);
             /* 5. polish on G along the original ray (one Newton step; kept
              * only if it stays inside the bracket) */
             t = (t0 + u) * icl;
