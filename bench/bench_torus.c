@@ -8,6 +8,13 @@
  *       -Isrc bench/bench_torus.c src/shapes/torus.c src/solve/poly.c \
  *       -lmpfr -lgmp -lm -o /tmp/bench_torus && /tmp/bench_torus [rays-per-case]
  *
+ * Side by side with a previous version of torus.c (e.g. the one before a
+ * change, saved as /tmp/torus_prev.c), compiled under another name:
+ *
+ *   gcc -std=c99 -O2 -c -Iinclude -Ibuild-torus/include -Isrc \
+ *       -Drt_torus_hit=rt_torus_hit_prev /tmp/torus_prev.c -o /tmp/prev.o
+ *   ... then add -DBENCH_PREV /tmp/prev.o to the command above.
+ *
  * For each family it prints the reference crossing roots found, missed and
  * false roots, the max relative error of t (and that error divided by the
  * input's own condition, in ulps), and the median ns per call (each ray timed
@@ -165,6 +172,10 @@ static int ref_roots(const rt_ray *ray, double r, long double out[4])
     mpfr_clears(Sx, Sy, Sz, cx, cy, cz, aa, bb, kk, al, be, ga, lo, hi, (mpfr_ptr)0);
     return n;
 }
+
+#ifdef BENCH_PREV
+int rt_torus_hit_prev(double r, const rt_ray *ray, rt_hitinfo hits[4]);
+#endif
 
 /* ---- the alternatives tried ---------------------------------------------- */
 static int alt_depressed(double r, const rt_ray *ray, double t[4])
@@ -364,12 +375,17 @@ int main(int argc, char **argv)
     double *times = malloc(sizeof(double) * (size_t)per * 5 * FAM_COUNT);
     double *all_times = malloc(sizeof(double) * (size_t)per * 5 * FAM_COUNT);
     long nall = 0;
+#ifdef BENCH_PREV
+    double *ptimes = malloc(sizeof(double) * (size_t)per * 5 * FAM_COUNT);
+    double *pall_times = malloc(sizeof(double) * (size_t)per * 5 * FAM_COUNT);
+#endif
     mpfr_inits2(REF_PREC, tmp_a, tmp_b, (mpfr_ptr)0);
     printf("%-22s %5s %5s | %-44s | %-11s %-11s | %s\n", "family", "rays", "roots",
            "rt_torus_hit: miss false maxrel (cond-ulps)", "depressed", "raw", "median ns");
     for (int fam = 0; fam < FAM_COUNT; fam++) {
-        tally T, T2, T3;
+        tally T, T2, T3, Tp;
         int nt = 0;
+        memset(&Tp, 0, sizeof Tp);
         memset(&T, 0, sizeof T); memset(&T2, 0, sizeof T2); memset(&T3, 0, sizeof T3);
         for (int ri = 0; ri < 5; ri++) {
             for (int i = 0; i < per; i++) {
@@ -395,6 +411,22 @@ int main(int argc, char **argv)
                 }
                 times[nt++] = (now_ns() - t_start) / TIMING_REPS;
                 all_times[nall++] = times[nt - 1];
+#ifdef BENCH_PREV
+                {
+                    int np = rt_torus_hit_prev(k.r, &k.ray, hits);
+                    for (int j = 0; j < np; j++) got[j] = hits[j].t;
+                    score(&Tp, &k, ref, nref, got, np);
+                }
+                t_start = now_ns();
+                for (int rep = 0; rep < TIMING_REPS; rep++) {
+                    rt_ray rr = k.ray;
+                    __asm__ volatile("" : : "g"(&rr) : "memory");
+                    n = rt_torus_hit_prev(k.r, &rr, hits);
+                    __asm__ volatile("" : : "g"(hits) : "memory");
+                }
+                ptimes[nt - 1] = (now_ns() - t_start) / TIMING_REPS;
+                pall_times[nall - 1] = ptimes[nt - 1];
+#endif
             }
         }
         qsort(times, (size_t)nt, sizeof(double), cmp_double);
@@ -402,11 +434,24 @@ int main(int argc, char **argv)
                FAM_NAME[fam], T.rays, T.roots, T.miss, T.falses, T.maxrel, T.maxcond,
                T.miss_illcond, T.false_illcond, T2.miss, T2.falses, T3.miss, T3.falses,
                times[nt / 2]);
+#ifdef BENCH_PREV
+        qsort(ptimes, (size_t)nt, sizeof(double), cmp_double);
+        printf("  %-20s prev version:  %4ld %4ld %8.1e (%5.1f) [ill: %ld/%ld] %36s %6.1f\n", "",
+               Tp.miss, Tp.falses, Tp.maxrel, Tp.maxcond, Tp.miss_illcond, Tp.false_illcond, "",
+               ptimes[nt / 2]);
+#endif
         fflush(stdout);
     }
     qsort(all_times, (size_t)nall, sizeof(double), cmp_double);
     printf("all families: median %.1f ns/call, 90th percentile %.1f ns/call\n",
            all_times[nall / 2], all_times[nall * 9 / 10]);
+#ifdef BENCH_PREV
+    qsort(pall_times, (size_t)nall, sizeof(double), cmp_double);
+    printf("prev version: median %.1f ns/call, 90th percentile %.1f ns/call\n",
+           pall_times[nall / 2], pall_times[nall * 9 / 10]);
+    free(ptimes);
+    free(pall_times);
+#endif
     mpfr_clears(tmp_a, tmp_b, (mpfr_ptr)0);
     mpfr_free_cache();
     free(times);

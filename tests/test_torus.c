@@ -221,10 +221,13 @@ static void torus_ray_tangent_to_top_circle_touches_or_misses(void **state)
 
 static void torus_ray_dipping_below_top_circle_hits_twice(void **state)
 {
-    /* z = r − δ: (sqrt(1 + y²) − 1)² = 2rδ − δ² → y = ±sqrt((1 + w)² − 1) */
+    /* z = r − δ: (sqrt(1 + y²) − 1)² = 2rδ − δ² → y = ±sqrt((1 + w)² − 1).
+     * 4th-order contact: y ∝ δ^(1/4), so a 1-ulp change of z0 moves the
+     * roots by ulp(r) / (4δ) relative to y: the tolerance allows 4 such
+     * units on top of the well-conditioned 1e-12. */
     (void)state;
     for (int i = 0; i < NRADII; i++)
-        for (int e = 1; e <= 6; e++) {
+        for (int e = 1; e <= 12; e++) {
             double r = RADII[i], z0 = r * (1 - pow(10.0, -e));
             long double dz = (long double)r - z0;
             long double w = sqrtl(dz * (2.0L * r - dz));
@@ -234,9 +237,31 @@ static void torus_ray_dipping_below_top_circle_hits_twice(void **state)
             int n = rt_torus_hit(r, &ray, h);
             assert_int_equal(n, 2);
             check_hits(r, &ray, h, n);
-            check_t(h[0].t, (3 - y) / 2, 1e-12);
-            check_t(h[1].t, (3 + y) / 2, 1e-12);
+            {
+                double cond = (double)(DBL_EPSILON * r / dz / 4 * y / ((3 - y) / 2));
+                check_t(h[0].t, (3 - y) / 2, 1e-12 + 4 * cond);
+                check_t(h[1].t, (3 + y) / 2, 1e-12 + 4 * cond);
+            }
         }
+}
+
+static void torus_ray_dipping_below_top_circle_regressions(void **state)
+{
+    /* rays (from the bench's top-circle family) on which the previous
+     * version returned both hits at the tangent point: the Halley iteration
+     * "converged" on a tiny step where F is flat (4th-order contact).
+     * Exact roots from the 256-bit MPFR reference, to ~1e-17. */
+    rt_ray ray = rt_ray_make(rt_vec3_make(0x1.a0271673a13f6p+2, -0x1.9e21bd7c61e21p+1,
+                                          0x1.a36e2eaabac23p-14),
+                             rt_vec3_make(-0x1.eec41bab89433p+5, 0x1.525d17991b495p+5, 0));
+    rt_hitinfo h[4];
+    int n;
+    (void)state;
+    n = rt_torus_hit(0x1.a36e2eb1c432dp-14, &ray, h);
+    assert_int_equal(n, 2);
+    check_hits(0x1.a36e2eb1c432dp-14, &ray, h, n);
+    check_t(h[0].t, 0.096009920992398825L, 1e-10);
+    check_t(h[1].t, 0.09601244548391183L, 1e-10);
 }
 
 static void torus_bad_input_gives_no_hits(void **state)
@@ -371,6 +396,7 @@ int main(void)
         cmocka_unit_test(torus_ray_starting_in_tube_exits_once),
         cmocka_unit_test(torus_ray_tangent_to_top_circle_touches_or_misses),
         cmocka_unit_test(torus_ray_dipping_below_top_circle_hits_twice),
+        cmocka_unit_test(torus_ray_dipping_below_top_circle_regressions),
         cmocka_unit_test(torus_bad_input_gives_no_hits),
         cmocka_unit_test(torus_random_rays_satisfy_the_equation_and_match_sampling),
         cmocka_unit_test(torus_random_rays_starting_inside_alternate),
