@@ -6,10 +6,17 @@ if(NOT CMOCKA_INCLUDE_DIR OR NOT CMOCKA_LIBRARY)
   message(FATAL_ERROR "cmocka not found: apt-get install libcmocka-dev (or configure with -DRT_BUILD_TESTS=OFF)")
 endif()
 
+# test_threads (and the threaded parts of others) start their own threads.
+set(THREADS_PREFER_PTHREAD_FLAG ON)
+find_package(Threads)
+
 file(GLOB RT_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.c)
 foreach(src ${RT_TEST_SOURCES})
   get_filename_component(name ${src} NAME_WE)
   if(name MATCHES "^test_sdl" AND NOT TARGET rtrace_sdl_static)
+    continue()
+  endif()
+  if(name STREQUAL "test_threads" AND NOT Threads_FOUND)
     continue()
   endif()
   add_executable(${name} ${src})
@@ -19,6 +26,9 @@ foreach(src ${RT_TEST_SOURCES})
     target_link_libraries(${name} PRIVATE rtrace_sdl_static)
   endif()
   target_link_libraries(${name} PRIVATE rtrace_image_static rtrace_static ${CMOCKA_LIBRARY} m)
+  if(Threads_FOUND)
+    target_link_libraries(${name} PRIVATE Threads::Threads)
+  endif()
   target_compile_definitions(${name} PRIVATE
     RT_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
     RT_TEST_TMP_DIR="${CMAKE_CURRENT_BINARY_DIR}")

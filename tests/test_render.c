@@ -217,8 +217,9 @@ static void render_reports_progress_and_counts_rays(void **state)
     assert_int_equal(rt_render(s, &cam, &o, img), RT_OK);
     assert_true(calls >= 1);              /* at least the final 100 % call */
     assert_int_equal(stats.primary_rays, (W / 2) * (H / 2));
-    assert_int_equal(stats.shape_tests[RT_SHAPE_SPHERE],
-                     stats.primary_rays + stats.shadow_rays);
+    /* the BVH's box rejects most rays before the sphere is tested */
+    assert_true(stats.shape_tests[RT_SHAPE_SPHERE] > 0);
+    assert_true(stats.shape_tests[RT_SHAPE_SPHERE] <= stats.primary_rays + stats.shadow_rays);
     assert_true(stats.shadow_rays > 0 && stats.shadow_rays < stats.primary_rays);
     assert_int_equal(stats.reflected_rays + stats.refracted_rays, 0);
     rt_scene_destroy(s);

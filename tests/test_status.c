@@ -6,7 +6,7 @@ static void status_every_code_has_a_distinct_message(void **state)
 {
     int i, j;
     (void)state;
-    for (i = RT_OK; i <= RT_ERR_CANCELLED; i++) {
+    for (i = RT_OK; i <= RT_ERR_SCENE_FILE; i++) {
         const char *a = rt_status_string((rt_status)i);
         assert_non_null(a);
         assert_true(strcmp(a, "unknown status") != 0);

@@ -50,7 +50,8 @@ typedef enum rt_status {
     RT_ERR_NOT_FOUND,         /* e.g. an unknown material name                */
     RT_ERR_IO,                /* a file could not be opened/read/written      */
     RT_ERR_UNSUPPORTED,       /* a feature not compiled in (e.g. PNG)         */
-    RT_ERR_CANCELLED          /* a render stopped by its progress callback    */
+    RT_ERR_CANCELLED,         /* a render stopped by its progress callback    */
+    RT_ERR_SCENE_FILE         /* a scene file has an error (see its message)  */
 } rt_status;
 
 /* A short English description of `status`; never NULL.  The string is

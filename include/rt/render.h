@@ -27,15 +27,6 @@ typedef struct rt_progress_args {
 typedef int (*rt_progress_fn)(const rt_progress_args *args);
 #define RT_PROGRESS_INTERVAL_MS 100
 
-/* Counters a render can fill in (rt_render_options.stats). */
-typedef struct rt_render_stats {
-    uint64_t primary_rays;
-    uint64_t shadow_rays;
-    uint64_t reflected_rays;
-    uint64_t refracted_rays;
-    uint64_t shape_tests[RT_SHAPE_BOOLEAN + 1]; /* generic hit routine calls,
-                                                   by rt_shape_kind       */
-} rt_render_stats;
 
 /*
  * What to render.  Initialise with rt_render_options_init() so that fields

@@ -112,9 +112,10 @@ typedef struct rt_sdl_scene {
  * (`err`, if given, is set to RT_SDL_ERR_NONE and an empty message).  On
  * failure `*out` is zeroed, nothing is left allocated and `err` (if not
  * NULL) says why.  `opts` may be NULL for the defaults.
- * Statuses: RT_ERR_INVALID_ARGUMENT (NULL path/out, bad options, or any
- * syntax, semantic or limit error in the scene), RT_ERR_UNSUPPORTED (a
- * construct outside the subset), RT_ERR_IO (a file could not be read),
+ * Statuses: RT_ERR_INVALID_ARGUMENT (NULL path/out, bad options),
+ * RT_ERR_SCENE_FILE (a syntax, semantic or limit error in the scene),
+ * RT_ERR_UNSUPPORTED (a construct outside the subset), RT_ERR_IO (a file
+ * could not be read),
  * RT_ERR_OUT_OF_MEMORY.  `err->kind` separates them further.
  */
 RT_API rt_status rt_sdl_load_file(const char *path, const rt_sdl_options *opts,

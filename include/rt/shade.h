@@ -4,11 +4,22 @@
 #ifndef RT_SHADE_H
 #define RT_SHADE_H
 
+#include <stdint.h>
 #include "rt/scene.h"
 
 #ifdef __cplusplus
 extern "C" {
 #endif
+
+/* Counters of the work done (rt_render_options.stats, rt_shade_counted). */
+typedef struct rt_render_stats {
+    uint64_t primary_rays;
+    uint64_t shadow_rays;
+    uint64_t reflected_rays;
+    uint64_t refracted_rays;
+    uint64_t shape_tests[RT_SHAPE_BOOLEAN + 1]; /* generic hit routine calls,
+                                                   by rt_shape_kind       */
+} rt_render_stats;
 
 /*
  * The colour seen along `ray` in the committed `scene`: the background
@@ -25,6 +36,11 @@ extern "C" {
  * background.  Thread-safe.
  */
 RT_API rt_status rt_shade(const rt_scene *scene, const rt_ray *ray, rt_color *out);
+
+/* rt_shade that also adds the rays it traced (the primary ray counted as
+ * one) and the shape tests it made into *stats (caller-owned; not reset). */
+RT_API rt_status rt_shade_counted(const rt_scene *scene, const rt_ray *ray, rt_color *out,
+                                  rt_render_stats *stats);
 
 #ifdef __cplusplus
 }

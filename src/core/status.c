@@ -17,6 +17,7 @@ const char *rt_status_string(rt_status status)
     case RT_ERR_IO:                  return "input/output error";
     case RT_ERR_UNSUPPORTED:         return "not supported by this build";
     case RT_ERR_CANCELLED:           return "cancelled by the progress callback";
+    case RT_ERR_SCENE_FILE:          return "the scene file has an error";
     }
     return "unknown status";
 }

@@ -114,17 +114,6 @@ static double now_ms(void)
     return ts.tv_sec * 1e3 + ts.tv_nsec * 1e-6;
 }
 
-static void add_stats(rt_render_stats *into, const rt_render_stats *s)
-{
-    size_t i;
-    into->primary_rays += s->primary_rays;
-    into->shadow_rays += s->shadow_rays;
-    into->reflected_rays += s->reflected_rays;
-    into->refracted_rays += s->refracted_rays;
-    for (i = 0; i < sizeof s->shape_tests / sizeof s->shape_tests[0]; i++)
-        into->shape_tests[i] += s->shape_tests[i];
-}
-
 static void lock(job *j, int threaded)
 {
 #ifdef RT_HAVE_THREADS
@@ -179,7 +168,7 @@ static void work(job *j, int threaded, int reporter)
         }
     }
     lock(j, threaded);
-    add_stats(&j->stats, &tr.stats);
+    rt__stats_add(&j->stats, &tr.stats);
     if (tr.status != RT_OK && j->status == RT_OK)
         j->status = tr.status;
     unlock(j, threaded);
@@ -255,7 +244,7 @@ rt_status rt_render(const rt_scene *scene, const rt_camera *cam,
         o->progress(&a);
     }
     if (o->stats != NULL)
-        add_stats(o->stats, &j.stats);
+        rt__stats_add(o->stats, &j.stats);
     if (j.status != RT_OK)
         return j.status;
     return j.cancelled ? RT_ERR_CANCELLED : RT_OK;

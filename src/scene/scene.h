@@ -5,9 +5,12 @@
 #include "scene/object.h"
 #include "scene/bvh.h"
 
-/* Below this many bounded objects a plain loop beats the BVH (measured:
- * bench/bvh_threshold, docs/performance.md). */
-#define RT_BVH_MIN_OBJECTS 6
+/* Below this many bounded objects a plain loop would be used instead of the
+ * BVH.  Measured (docs/performance.md, 1920×1080 primary rays, median of 5):
+ * the BVH wins from one object up — 19.3 vs 13.2 Mrays/s at N = 1, 17.4 vs
+ * 11.3 at N = 2, 13.9 vs 5.6 at N = 8 — because its box test is cheaper than
+ * any shape's and most rays miss most boxes.  So it is always built. */
+#define RT_BVH_MIN_OBJECTS 1
 
 struct rt_scene {
     rt_object **objects;

@@ -44,3 +44,14 @@ fail:
         tr->status = RT_ERR_OUT_OF_MEMORY;
     return 0;
 }
+
+void rt__stats_add(rt_render_stats *into, const rt_render_stats *s)
+{
+    size_t i;
+    into->primary_rays += s->primary_rays;
+    into->shadow_rays += s->shadow_rays;
+    into->reflected_rays += s->reflected_rays;
+    into->refracted_rays += s->refracted_rays;
+    for (i = 0; i < sizeof s->shape_tests / sizeof s->shape_tests[0]; i++)
+        into->shape_tests[i] += s->shape_tests[i];
+}

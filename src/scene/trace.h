@@ -4,7 +4,7 @@
 #ifndef RT_SCENE_TRACE_H
 #define RT_SCENE_TRACE_H
 #include "rt/hit.h"
-#include "rt/render.h"
+#include "rt/shade.h"
 #include "core/alloc.h"
 
 #define RT_TRACE_LOCAL_HITS 32
@@ -18,6 +18,8 @@ typedef struct rt__trace {
 } rt__trace;
 
 RT_INTERNAL void rt__trace_init(rt__trace *tr);
+/* into += s, field by field */
+RT_INTERNAL void rt__stats_add(rt_render_stats *into, const rt_render_stats *s);
 RT_INTERNAL void rt__trace_release(rt__trace *tr);
 /* Makes room for `need` scratch hits; on failure records the error in
  * tr->status and returns 0.  Pointers into the scratch may move: index it. */

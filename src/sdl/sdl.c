@@ -29,8 +29,8 @@ static void set_error(rt_sdl_error *e, rt_sdl_error_kind kind, const char *file,
                       int col, const char *text)
 {
     static const rt_status map[] = {
-        RT_OK, RT_ERR_INVALID_ARGUMENT, RT_ERR_UNSUPPORTED, RT_ERR_INVALID_ARGUMENT,
-        RT_ERR_INVALID_ARGUMENT, RT_ERR_IO, RT_ERR_OUT_OF_MEMORY
+        RT_OK, RT_ERR_SCENE_FILE, RT_ERR_UNSUPPORTED, RT_ERR_SCENE_FILE,
+        RT_ERR_SCENE_FILE, RT_ERR_IO, RT_ERR_OUT_OF_MEMORY
     };
     if (e == NULL)
         return;
@@ -262,11 +262,7 @@ static rt_status load(const char *path, const char *text, const char *name,
     c->max_trace_level = 5;
     c->ambient_light = rt_color_make(1, 1, 1);
     if (setjmp(c->jump) != 0) {
-        st = err != NULL ? err->status : RT_ERR_INVALID_ARGUMENT;
-        if (err == NULL) {
-            /* no error struct: the kind is lost, report a generic status */
-            st = RT_ERR_INVALID_ARGUMENT;
-        }
+        st = err->status;
         cleanup(c, 1);
         return st;
     }
@@ -294,7 +290,8 @@ rt_status rt_sdl_load_file(const char *path, const rt_sdl_options *opts, rt_sdl_
         set_error(err, RT_SDL_ERR_SEMANTIC, NULL, 0, 0, "invalid argument (NULL path)");
         return RT_ERR_INVALID_ARGUMENT;
     }
-    return load(path, NULL, NULL, opts, out, err);
+    rt_sdl_error scratch;    /* keeps the kind, and so the status, without one */
+    return load(path, NULL, NULL, opts, out, err != NULL ? err : &scratch);
 }
 
 rt_status rt_sdl_load_string(const char *text, const char *name, const rt_sdl_options *opts,
@@ -306,7 +303,8 @@ rt_status rt_sdl_load_string(const char *text, const char *name, const rt_sdl_op
         set_error(err, RT_SDL_ERR_SEMANTIC, NULL, 0, 0, "invalid argument (NULL text)");
         return RT_ERR_INVALID_ARGUMENT;
     }
-    return load(NULL, text, name, opts, out, err);
+    rt_sdl_error scratch;
+    return load(NULL, text, name, opts, out, err != NULL ? err : &scratch);
 }
 
 void rt_sdl_scene_release(rt_sdl_scene *s)

@@ -122,6 +122,12 @@ rt_color rt__shade(const rt_scene *s, const rt_ray *ray, rt__trace *tr)
 
 rt_status rt_shade(const rt_scene *scene, const rt_ray *ray, rt_color *out)
 {
+    return rt_shade_counted(scene, ray, out, NULL);
+}
+
+rt_status rt_shade_counted(const rt_scene *scene, const rt_ray *ray, rt_color *out,
+                           rt_render_stats *stats)
+{
     rt__trace tr;
     rt_color c;
     rt_status st;
@@ -132,6 +138,8 @@ rt_status rt_shade(const rt_scene *scene, const rt_ray *ray, rt_color *out)
     rt__trace_init(&tr);
     c = rt__shade(scene, ray, &tr);
     st = tr.status;
+    if (stats != NULL)
+        rt__stats_add(stats, &tr.stats);
     rt__trace_release(&tr);
     if (st == RT_OK)
         *out = c;

@@ -1,0 +1,3 @@
+// included from nested.pov
+#declare A_X = 1;
+#include "b.inc"

@@ -1,0 +1,2 @@
+// includes itself forever: must stop at the nesting limit
+#include "self.pov"
