@@ -39,3 +39,9 @@ endforeach()
 add_test(NAME readme_shows_minimal_verbatim COMMAND ${CMAKE_COMMAND}
   -DREADME=${PROJECT_SOURCE_DIR}/README.md -DSOURCE=${PROJECT_SOURCE_DIR}/examples/minimal.c
   -P ${CMAKE_CURRENT_SOURCE_DIR}/check_readme.cmake)
+
+# The rt-render command line: outputs, options, exit codes.
+if(TARGET rt-render)
+  add_test(NAME rt_render_command COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_rt_render.sh
+    $<TARGET_FILE:rt-render> ${CMAKE_CURRENT_SOURCE_DIR}/data ${CMAKE_CURRENT_BINARY_DIR})
+endif()
