@@ -70,12 +70,16 @@ static rt_object *new_object(run *r, int kind)
     return o;
 }
 
-static void place(rt_object *o, double x, double y, double z, double s)
+static void place(run *r, rt_object *o, double x, double y, double z, double s)
 {
     rt_mat4 t = rt_mat4_translate(rt_vec3_make(x, y, z));
     rt_mat4 k = rt_mat4_scale(rt_vec3_make(s, s, s));
-    rt_mat4 m = rt_mat4_mul(&t, &k);
-    assert_int_equal(rt_object_set_transform(o, &m), RT_OK);
+    rt_mat4 m = rt_mat4_mul(&t, &k), before, after;
+    /* a failed set_transform leaves the old CTM */
+    assert_int_equal(rt_object_get_transform(o, &before), RT_OK);
+    CALL(rt_object_set_transform(o, &m),
+         (assert_int_equal(rt_object_get_transform(o, &after), RT_OK),
+          assert_memory_equal(&before, &after, sizeof before)));
 }
 
 static rt_object *csg(run *r, rt_csg_op op, rt_object *a, rt_object *b)
@@ -118,17 +122,17 @@ static void scenario(run *r)
     glass.ior = 1.3;
     glass.fresnel = 1;
     chain = new_object(r, 0);
-    place(chain, 0, 0, 0, 1);
-    assert_int_equal(rt_object_set_material(chain, &glass), RT_OK);
+    place(r, chain, 0, 0, 0, 1);
+    CALL(rt_object_set_material(chain, &glass), (void)0);
     for (i = 1; i < CHAIN; i++) {
         o = new_object(r, 0);
-        place(o, 3.0 * i, 0, 0, 1);
-        assert_int_equal(rt_object_set_material(o, &glass), RT_OK);
+        place(r, o, 3.0 * i, 0, 0, 1);
+        CALL(rt_object_set_material(o, &glass), (void)0);
         chain = csg(r, RT_CSG_UNION, chain, o);
     }
     {
         rt_mat4 k = rt_mat4_scale(rt_vec3_make(1, 3, 3));
-        assert_int_equal(rt_object_set_transform(chain, &k), RT_OK);
+        CALL(rt_object_set_transform(chain, &k), (void)0);
     }
     add(r, s, chain);
 
@@ -139,18 +143,18 @@ static void scenario(run *r)
     m.shininess = 20;
     for (i = 1; i <= 6; i++) {
         o = new_object(r, i);
-        place(o, 4.0 * i, 6, 0, 1);
-        assert_int_equal(rt_object_set_material(o, &m), RT_OK);
+        place(r, o, 4.0 * i, 6, 0, 1);
+        CALL(rt_object_set_material(o, &m), (void)0);
         add(r, s, o);
     }
     o = csg(r, RT_CSG_DIFFERENCE, new_object(r, 1), new_object(r, 0));
-    place(o, 0, -6, 0, 1.5);
+    place(r, o, 0, -6, 0, 1.5);
     add(r, s, o);
     o = csg(r, RT_CSG_INTERSECTION, new_object(r, 6), new_object(r, 5));
-    place(o, 8, -6, 0, 2);
+    place(r, o, 8, -6, 0, 2);
     add(r, s, o);
     o = csg(r, RT_CSG_UNION, new_object(r, 2), new_object(r, 1));
-    place(o, 0, 0, -10, 1);
+    place(r, o, 0, 0, -10, 1);
     add(r, s, o);
 
     for (i = 0; i < LIGHTS; i++) {

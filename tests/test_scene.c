@@ -1,6 +1,7 @@
 /* Scenes: ownership, commit rules, closest hit and shadow feelers. */
 #include "test_util.h"
 #include "rt/scene.h"
+#include "scene/object.h"
 
 static rt_object *sphere_at(double x, double y, double z, double radius)
 {
@@ -135,6 +136,36 @@ static void scene_bad_lights_and_colours_are_refused(void **state)
     rt_scene_destroy(s);
 }
 
+static void scene_commit_shares_equal_materials(void **state)
+{
+    rt_scene *s = NULL;
+    rt_object *a = sphere_at(0, 0, 0, 1), *b = sphere_at(3, 0, 0, 1), *c = sphere_at(6, 0, 0, 1);
+    rt_material m, other, got;
+    (void)state;
+    rt_material_init(&m);
+    m.diffuse = rt_color_make(0.3, 0.2, 0.1);
+    other = m;
+    other.shininess = 7;
+    assert_int_equal(rt_object_set_material(a, &m), RT_OK);
+    assert_int_equal(rt_object_set_material(b, &m), RT_OK);
+    assert_int_equal(rt_object_set_material(c, &other), RT_OK);
+    assert_true(a->mat != b->mat);           /* separate copies until commit */
+    assert_int_equal(rt_scene_create(&s), RT_OK);
+    assert_int_equal(rt_scene_add_object(s, a), RT_OK);
+    assert_int_equal(rt_scene_add_object(s, b), RT_OK);
+    assert_int_equal(rt_scene_add_object(s, c), RT_OK);
+    assert_int_equal(rt_scene_commit(s), RT_OK);
+    assert_ptr_equal(a->mat, b->mat);         /* one block for equal materials */
+    assert_true(a->mat != c->mat);
+    assert_int_equal(a->mat->refs, 2);
+    assert_int_equal(rt_object_get_material(b, &got), RT_OK);
+    assert_true(got.diffuse.g == 0.2 && got.shininess == 1);
+    /* an object is sized to its shape: no matrices for a similarity CTM */
+    assert_null(a->affine);
+    assert_true(sizeof(rt_object) <= 72);
+    rt_scene_destroy(s);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -145,6 +176,7 @@ int main(void)
         cmocka_unit_test(scene_must_be_committed_before_tracing),
         cmocka_unit_test(scene_committed_scene_and_objects_are_frozen),
         cmocka_unit_test(scene_bad_lights_and_colours_are_refused),
+        cmocka_unit_test(scene_commit_shares_equal_materials),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

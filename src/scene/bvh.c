@@ -9,12 +9,18 @@
  * box test, which is cheaper than the cheapest shape. */
 #define COST_TRAVERSE 0.5
 
-typedef struct { double lo[3], hi[3]; } box3;
+/* What the builder moves around: the box (already rounded outward to the
+ * floats the nodes store), its centre and the caller's index.  Kept in one
+ * array and partitioned in place, so every pass reads memory in order. */
+typedef struct prim {
+    float lo[3], hi[3], c[3];
+    uint32_t id;
+} prim;
+
+typedef struct box3 { float lo[3], hi[3]; } box3;
 
 typedef struct builder {
-    const rt_box *boxes;
-    double (*centre)[3];
-    uint32_t *items;
+    prim *prims;
     rt__bvh_node *nodes;
     size_t node_count, node_capacity;
 } builder;
@@ -25,13 +31,14 @@ static void box_empty(box3 *b)
     for (a = 0; a < 3; a++) { b->lo[a] = INFINITY; b->hi[a] = -INFINITY; }
 }
 
-static void box_grow(box3 *b, const rt_box *r)
+/* (written as selects so the compiler emits branch-free min/max: the
+ * builder's inner loop) */
+static void box_grow(box3 *b, const float *lo, const float *hi)
 {
-    double lo[3] = {r->lo.x, r->lo.y, r->lo.z}, hi[3] = {r->hi.x, r->hi.y, r->hi.z};
     int a;
     for (a = 0; a < 3; a++) {
-        if (lo[a] < b->lo[a]) b->lo[a] = lo[a];
-        if (hi[a] > b->hi[a]) b->hi[a] = hi[a];
+        b->lo[a] = lo[a] < b->lo[a] ? lo[a] : b->lo[a];
+        b->hi[a] = hi[a] > b->hi[a] ? hi[a] : b->hi[a];
     }
 }
 
@@ -40,7 +47,7 @@ static double box_area(const box3 *b)
     double d[3];
     int a;
     for (a = 0; a < 3; a++) {
-        d[a] = b->hi[a] - b->lo[a];
+        d[a] = (double)b->hi[a] - (double)b->lo[a];
         if (!(d[a] > 0)) d[a] = 0;
     }
     return d[0] * d[1] + d[1] * d[2] + d[2] * d[0];
@@ -71,82 +78,84 @@ static size_t new_node(builder *b)
     return b->node_count++;
 }
 
-/* Builds the subtree over items[first .. first+n); returns 0 on failure. */
+static int bin_of(float c, float lo, float scale)
+{
+    int bi = (int)((c - lo) * scale);
+    return bi < 0 ? 0 : bi >= BINS ? BINS - 1 : bi;
+}
+
+/* Builds the subtree over prims[first .. first+n); returns 0 on failure. */
 static int build(builder *b, size_t first, size_t n, int depth)
 {
     size_t id = new_node(b), i, best_split = 0;
+    prim *p = b->prims + first;
     box3 bounds, cbounds;
     int a, best_axis = -1;
     double best_cost;
+    float scale[3];
     if (id == (size_t)-1)
         return 0;
     box_empty(&bounds);
     box_empty(&cbounds);
-    for (i = first; i < first + n; i++) {
-        const double *c = b->centre[b->items[i]];
-        box_grow(&bounds, &b->boxes[b->items[i]]);
-        for (a = 0; a < 3; a++) {
-            if (c[a] < cbounds.lo[a]) cbounds.lo[a] = c[a];
-            if (c[a] > cbounds.hi[a]) cbounds.hi[a] = c[a];
-        }
+    for (i = 0; i < n; i++) {
+        box_grow(&bounds, p[i].lo, p[i].hi);
+        box_grow(&cbounds, p[i].c, p[i].c);
     }
     for (a = 0; a < 3; a++) {
-        b->nodes[id].lo[a] = round_down(bounds.lo[a]);
-        b->nodes[id].hi[a] = round_up(bounds.hi[a]);
+        b->nodes[id].lo[a] = bounds.lo[a];
+        b->nodes[id].hi[a] = bounds.hi[a];
     }
     b->nodes[id].axis = 0;
 
-    /* binned SAH over the centroids, on each axis */
+    /* binned SAH over the centroids, all three axes in one pass */
     best_cost = (double)n;                     /* cost of making a leaf */
     if (n > 1) {
+        box3 bin_box[3][BINS];
+        size_t bin_n[3][BINS];
         double area = box_area(&bounds);
+        int k;
         for (a = 0; a < 3; a++) {
-            box3 bin_box[BINS], left;
-            size_t bin_n[BINS] = {0}, left_n = 0;
-            double left_area[BINS], extent = cbounds.hi[a] - cbounds.lo[a], scale;
-            int k;
-            if (!(extent > 0))
-                continue;
-            scale = BINS / extent;
-            for (k = 0; k < BINS; k++)
-                box_empty(&bin_box[k]);
-            for (i = first; i < first + n; i++) {
-                int bi = (int)((b->centre[b->items[i]][a] - cbounds.lo[a]) * scale);
-                if (bi >= BINS) bi = BINS - 1;
-                bin_n[bi]++;
-                box_grow(&bin_box[bi], &b->boxes[b->items[i]]);
+            double extent = (double)cbounds.hi[a] - (double)cbounds.lo[a];
+            /* (just under BINS / extent: the largest centroid still lands
+             * in the last bin after float rounding) */
+            scale[a] = extent > 0 ? (float)(BINS * (1 - 1e-6) / extent) : 0;
+            for (k = 0; k < BINS; k++) {
+                box_empty(&bin_box[a][k]);
+                bin_n[a][k] = 0;
             }
+        }
+        for (i = 0; i < n; i++)
+            for (a = 0; a < 3; a++) {
+                int bi = bin_of(p[i].c[a], cbounds.lo[a], scale[a]);
+                bin_n[a][bi]++;
+                box_grow(&bin_box[a][bi], p[i].lo, p[i].hi);
+            }
+        for (a = 0; a < 3; a++) {
+            box3 left, right;
+            double left_area[BINS];
+            size_t right_n = 0;
+            if (scale[a] == 0)
+                continue;
             box_empty(&left);
             for (k = 0; k < BINS - 1; k++) {
-                int c;
-                for (c = 0; c < 3; c++) {
-                    if (bin_box[k].lo[c] < left.lo[c]) left.lo[c] = bin_box[k].lo[c];
-                    if (bin_box[k].hi[c] > left.hi[c]) left.hi[c] = bin_box[k].hi[c];
-                }
+                box_grow(&left, bin_box[a][k].lo, bin_box[a][k].hi);
                 left_area[k] = box_area(&left);
             }
-            {
-                box3 right;
-                size_t right_n = 0;
-                box_empty(&right);
-                for (k = BINS - 1; k > 0; k--) {
-                    int c;
-                    double cost;
-                    for (c = 0; c < 3; c++) {
-                        if (bin_box[k].lo[c] < right.lo[c]) right.lo[c] = bin_box[k].lo[c];
-                        if (bin_box[k].hi[c] > right.hi[c]) right.hi[c] = bin_box[k].hi[c];
-                    }
-                    right_n += bin_n[k];
-                    left_n = n - right_n;
-                    if (left_n == 0 || right_n == 0)
-                        continue;
-                    cost = COST_TRAVERSE + (left_area[k - 1] * (double)left_n +
-                                            box_area(&right) * (double)right_n) / area;
-                    if (cost < best_cost) {
-                        best_cost = cost;
-                        best_axis = a;
-                        best_split = (size_t)k;
-                    }
+            box_empty(&right);
+            for (k = BINS - 1; k > 0; k--) {
+                size_t left_n;
+                double cost;
+                box_grow(&right, bin_box[a][k].lo, bin_box[a][k].hi);
+                right_n += bin_n[a][k];
+                left_n = n - right_n;
+                if (left_n == 0 || right_n == 0)
+                    continue;
+                cost = COST_TRAVERSE + (left_area[k - 1] * (double)left_n +
+                                        box_area(&right) * (double)right_n) / area;
+                if (cost < best_cost) {
+                    best_cost = cost;
+                    best_axis = a;
+                    best_split = (size_t)k;
                 }
             }
         }
@@ -166,31 +175,28 @@ static int build(builder *b, size_t first, size_t n, int depth)
     {
         size_t mid;
         if (best_split == BINS) {
-            mid = first + n / 2;
+            mid = n / 2;
         } else {
             /* partition: centroids in bins below best_split go left */
-            double extent = cbounds.hi[best_axis] - cbounds.lo[best_axis];
-            double scale = BINS / extent;
-            size_t lo_i = first, hi_i = first + n;
+            size_t lo_i = 0, hi_i = n;
             while (lo_i < hi_i) {
-                int bi = (int)((b->centre[b->items[lo_i]][best_axis] - cbounds.lo[best_axis]) * scale);
-                if (bi >= BINS) bi = BINS - 1;
-                if ((size_t)bi < best_split) {
+                if ((size_t)bin_of(p[lo_i].c[best_axis], cbounds.lo[best_axis], scale[best_axis]) <
+                    best_split) {
                     lo_i++;
                 } else {
-                    uint32_t t = b->items[lo_i];
-                    b->items[lo_i] = b->items[--hi_i];
-                    b->items[hi_i] = t;
+                    prim t = p[lo_i];
+                    p[lo_i] = p[--hi_i];
+                    p[hi_i] = t;
                 }
             }
             mid = lo_i;
         }
         b->nodes[id].count = 0;
         b->nodes[id].axis = (uint16_t)best_axis;
-        if (!build(b, first, mid - first, depth + 1))
+        if (!build(b, first, mid, depth + 1))
             return 0;
         b->nodes[id].index = (uint32_t)b->node_count;
-        return build(b, mid, first + n - mid, depth + 1);
+        return build(b, first + mid, n - mid, depth + 1);
     }
 }
 
@@ -205,46 +211,49 @@ rt_status rt__bvh_build(rt__bvh *bvh, const rt_box *boxes, size_t n)
     if (n > UINT32_MAX / 2)
         return RT_ERR_OUT_OF_MEMORY;
     memset(&b, 0, sizeof b);
-    b.boxes = boxes;
-    b.centre = rt__realloc_array(NULL, n, sizeof *b.centre);
-    b.items = rt__realloc_array(NULL, n, sizeof *b.items);
+    b.prims = rt__realloc_array(NULL, n, sizeof *b.prims);
+    bvh->items = rt__realloc_array(NULL, n, sizeof *bvh->items);
     b.node_capacity = n + 1;
     b.nodes = rt__realloc_array(NULL, b.node_capacity, sizeof *b.nodes);
-    if (b.centre == NULL || b.items == NULL || b.nodes == NULL) {
-        rt__free(b.centre);
-        rt__free(b.items);
-        rt__free(b.nodes);
-        return RT_ERR_OUT_OF_MEMORY;
-    }
+    if (b.prims == NULL || bvh->items == NULL || b.nodes == NULL)
+        goto fail;
     for (i = 0; i < n; i++) {
-        b.items[i] = (uint32_t)i;
-        b.centre[i][0] = 0.5 * (boxes[i].lo.x + boxes[i].hi.x);
-        b.centre[i][1] = 0.5 * (boxes[i].lo.y + boxes[i].hi.y);
-        b.centre[i][2] = 0.5 * (boxes[i].lo.z + boxes[i].hi.z);
+        prim *p = &b.prims[i];
+        double lo[3] = {boxes[i].lo.x, boxes[i].lo.y, boxes[i].lo.z};
+        double hi[3] = {boxes[i].hi.x, boxes[i].hi.y, boxes[i].hi.z};
+        int a;
+        for (a = 0; a < 3; a++) {
+            p->lo[a] = round_down(lo[a]);
+            p->hi[a] = round_up(hi[a]);
+            p->c[a] = (float)(0.5 * (lo[a] + hi[a]));
+        }
+        p->id = (uint32_t)i;
     }
     ok = build(&b, 0, n, 0);
-    rt__free(b.centre);
-    if (!ok) {
-        rt__free(b.items);
-        rt__free(b.nodes);
-        return RT_ERR_OUT_OF_MEMORY;
-    }
+    if (!ok)
+        goto fail;
+    for (i = 0; i < n; i++)
+        bvh->items[i] = b.prims[i].id;
+    rt__free(b.prims);
+    b.prims = NULL;
     {   /* the exact node array: the builder's has an unused tail */
         rt__bvh_node *p = rt__realloc_array(NULL, b.node_count, sizeof *p);
-        if (p == NULL) {
-            rt__free(b.items);
-            rt__free(b.nodes);
-            return RT_ERR_OUT_OF_MEMORY;
-        }
+        if (p == NULL)
+            goto fail;
         memcpy(p, b.nodes, b.node_count * sizeof *p);
         rt__free(b.nodes);
         b.nodes = p;
     }
     bvh->nodes = b.nodes;
     bvh->node_count = b.node_count;
-    bvh->items = b.items;
     bvh->item_count = n;
     return RT_OK;
+fail:
+    rt__free(b.prims);
+    rt__free(b.nodes);
+    rt__free(bvh->items);
+    memset(bvh, 0, sizeof *bvh);
+    return RT_ERR_OUT_OF_MEMORY;
 }
 
 void rt__bvh_release(rt__bvh *bvh)

@@ -30,6 +30,7 @@ static int has_inside(const rt_object *o)
 rt_status rt_object_create_csg(rt_csg_op op, rt_object *a, rt_object *b, rt_object **out)
 {
     rt_object *o;
+    rt__csg *csg;
     if (a == NULL || b == NULL || out == NULL || a == b)
         return RT_ERR_INVALID_ARGUMENT;
     if (op != RT_CSG_UNION && op != RT_CSG_INTERSECTION && op != RT_CSG_DIFFERENCE)
@@ -39,19 +40,17 @@ rt_status rt_object_create_csg(rt_csg_op op, rt_object *a, rt_object *b, rt_obje
     if (a->owned || b->owned)
         return RT_ERR_ALREADY_OWNED;
     o = rt__malloc(sizeof *o);
-    if (o == NULL)
+    csg = rt__malloc(sizeof *csg);
+    if (o == NULL || csg == NULL) {
+        rt__free(o);
+        rt__free(csg);
         return RT_ERR_OUT_OF_MEMORY;
-    memset(o, 0, sizeof *o);
-    o->kind = RT_SHAPE_BOOLEAN;
-    o->casts_shadow = 1;
-    o->ctm = rt_mat4_identity();
-    o->inv = o->ctm;
-    o->similarity = 1;
-    o->cond = o->world_cond = 1;
-    rt_material_init(&o->material);
-    o->op = op;
-    o->a = a;
-    o->b = b;
+    }
+    rt__object_init(o, RT_SHAPE_BOOLEAN);
+    csg->op = op;
+    csg->a = a;
+    csg->b = b;
+    o->u.csg = csg;
     a->owned = b->owned = 1;
     a->frozen = b->frozen = 1;   /* operands change only through the whole */
     *out = o;
@@ -140,7 +139,7 @@ int rt__object_collect(const rt_object *o, const rt_ray *ray, rt__trace *tr,
         if (!rt__trace_reserve(tr, base + (size_t)n))
             return 0;
         for (i = 0; i < n; i++) {
-            tmp[i].normal = rt_mat4_transform_transposed(&o->inv, tmp[i].normal);
+            tmp[i].normal = rt__object_normal_out(o, tmp[i].normal);
             tmp[i].object = o;
             tr->hits[base + (size_t)i] = tmp[i];
         }
@@ -151,17 +150,17 @@ int rt__object_collect(const rt_object *o, const rt_ray *ray, rt__trace *tr,
         return 1;
     }
     tr->stats.shape_tests[RT_SHAPE_BOOLEAN]++;
-    if (!rt__object_collect(o->a, &local, tr, base, &na, &in_a) ||
-        !rt__object_collect(o->b, &local, tr, base + na, &nb, &in_b) ||
+    if (!rt__object_collect(o->u.csg->a, &local, tr, base, &na, &in_a) ||
+        !rt__object_collect(o->u.csg->b, &local, tr, base + na, &nb, &in_b) ||
         !rt__trace_reserve(tr, base + 2 * (na + nb)))
         return 0;
-    m = merge(o->op, tr->hits, base, na, base + na, nb, base + na + nb, in_a, in_b);
+    m = merge(o->u.csg->op, tr->hits, base, na, base + na, nb, base + na + nb, in_a, in_b);
     for (k = 0; k < m; k++) {
         rt_hitinfo *h = &tr->hits[base + k];
         *h = tr->hits[base + na + nb + k];
-        h->normal = rt_mat4_transform_transposed(&o->inv, h->normal);
+        h->normal = rt__object_normal_out(o, h->normal);
     }
     *count = m;
-    *inside = combine(o->op, in_a, in_b);
+    *inside = combine(o->u.csg->op, in_a, in_b);
     return 1;
 }

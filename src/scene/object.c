@@ -3,6 +3,27 @@
 #include "scene/object.h"
 #include "scene/intersection.h"
 
+/* The material every object starts with (rt_material_init's); its count
+ * is never used: it is static and never freed. */
+rt__material_ref rt__default_material = {
+    {{0.1, 0.1, 0.1}, {0.7, 0.7, 0.7}, {0, 0, 0}, {0, 0, 0}, 1, {0, 0, 0}, {0, 0, 0}, 1, 0}, 0};
+
+void rt__material_release(rt__material_ref *m)
+{
+    if (m != &rt__default_material && --m->refs == 0)
+        rt__free(m);
+}
+
+void rt__object_init(rt_object *o, rt_shape_kind kind)
+{
+    memset(o, 0, sizeof *o);
+    o->kind = (unsigned char)kind;
+    o->casts_shadow = 1;
+    o->s = o->inv_s = 1;
+    o->mat = &rt__default_material;
+    o->world_cond = 1;
+}
+
 static rt_status object_new(rt_shape_kind kind, double param, unsigned flags,
                             rt_object **out)
 {
@@ -12,16 +33,9 @@ static rt_status object_new(rt_shape_kind kind, double param, unsigned flags,
     o = rt__malloc(sizeof *o);
     if (o == NULL)
         return RT_ERR_OUT_OF_MEMORY;
-    memset(o, 0, sizeof *o);
-    o->kind = kind;
-    o->param = param;
-    o->flags = flags;
-    o->casts_shadow = 1;
-    o->ctm = rt_mat4_identity();
-    o->inv = o->ctm;
-    o->similarity = 1;
-    o->cond = o->world_cond = 1;
-    rt_material_init(&o->material);
+    rt__object_init(o, kind);
+    o->u.param = param;
+    o->flags = (unsigned char)flags;
     *out = o;
     return RT_OK;
 }
@@ -52,9 +66,12 @@ void rt__object_free(rt_object *o)
     if (o == NULL)
         return;
     if (o->kind == RT_SHAPE_BOOLEAN) {
-        rt__object_free(o->a);
-        rt__object_free(o->b);
+        rt__object_free(o->u.csg->a);
+        rt__object_free(o->u.csg->b);
+        rt__free(o->u.csg);
     }
+    rt__material_release(o->mat);
+    rt__free(o->affine);
     rt__free(o);
 }
 
@@ -67,12 +84,12 @@ void rt_object_destroy(rt_object *obj)
 
 rt_shape_kind rt_object_shape(const rt_object *obj)
 {
-    return obj ? obj->kind : RT_SHAPE_SPHERE;
+    return obj ? (rt_shape_kind)obj->kind : RT_SHAPE_SPHERE;
 }
 
 /* ‖A‖∞ ‖A⁻¹‖∞ (max row sums) of the 3×3 parts: how much the round trip
  * world → generic → world can magnify rounding errors. */
-static double condition(const rt_mat4 *m, const rt_mat4 *inv)
+static double condition_of(const rt_mat4 *m, const rt_mat4 *inv)
 {
     double na = 0, ni = 0;
     int i;
@@ -93,6 +110,11 @@ static int is_similarity(const rt_mat4 *m)
            m->m[1][1] == m->m[2][2];
 }
 
+double rt__object_condition(const rt_object *o)
+{
+    return o->affine == NULL ? 1.0 : condition_of(&o->affine->ctm, &o->affine->inv);
+}
+
 rt_status rt_object_set_transform(rt_object *obj, const rt_mat4 *ctm)
 {
     rt_mat4 inv;
@@ -104,19 +126,48 @@ rt_status rt_object_set_transform(rt_object *obj, const rt_mat4 *ctm)
     st = rt_mat4_inverse(ctm, &inv);
     if (st != RT_OK)
         return st;
-    obj->ctm = *ctm;
-    obj->inv = inv;
-    obj->similarity = is_similarity(ctm);
-    obj->cond = condition(ctm, &inv);
-    obj->world_cond = obj->cond;
+    if (is_similarity(ctm)) {
+        rt__free(obj->affine);
+        obj->affine = NULL;
+        obj->t[0] = ctm->m[0][3];
+        obj->t[1] = ctm->m[1][3];
+        obj->t[2] = ctm->m[2][3];
+        obj->s = ctm->m[0][0];
+        obj->inv_s = inv.m[0][0];
+    } else {
+        if (obj->affine == NULL) {
+            obj->affine = rt__malloc(sizeof *obj->affine);
+            if (obj->affine == NULL)
+                return RT_ERR_OUT_OF_MEMORY;
+        }
+        obj->affine->ctm = *ctm;
+        obj->affine->inv = inv;
+    }
     return RT_OK;
+}
+
+/* translate(t) · scale(s) as a matrix */
+static rt_mat4 similarity_matrix(const double t[3], double s)
+{
+    rt_mat4 m = rt_mat4_identity();
+    int i;
+    for (i = 0; i < 3; i++) {
+        m.m[i][i] = s;
+        m.m[i][3] = t[i];
+    }
+    return m;
+}
+
+static rt_mat4 ctm_of(const rt_object *o)
+{
+    return o->affine ? o->affine->ctm : similarity_matrix(o->t, o->s);
 }
 
 rt_status rt_object_get_transform(const rt_object *obj, rt_mat4 *out)
 {
     if (obj == NULL || out == NULL)
         return RT_ERR_INVALID_ARGUMENT;
-    *out = obj->ctm;
+    *out = ctm_of(obj);
     return RT_OK;
 }
 
@@ -124,17 +175,28 @@ rt_status rt_object_get_inverse_transform(const rt_object *obj, rt_mat4 *out)
 {
     if (obj == NULL || out == NULL)
         return RT_ERR_INVALID_ARGUMENT;
-    *out = obj->inv;
+    if (obj->affine) {
+        *out = obj->affine->inv;
+    } else {
+        double t[3];
+        t[0] = -obj->t[0] * obj->inv_s;
+        t[1] = -obj->t[1] * obj->inv_s;
+        t[2] = -obj->t[2] * obj->inv_s;
+        *out = similarity_matrix(t, obj->inv_s);
+    }
     return RT_OK;
 }
 
-/* A boolean object's material is its leaves' material. */
-static void set_material_tree(rt_object *o, const rt_material *m)
+/* A boolean object's material is its leaves' material: every leaf (and the
+ * boolean objects themselves) take a reference to one block. */
+static void set_material_tree(rt_object *o, rt__material_ref *m)
 {
-    o->material = *m;
+    rt__material_release(o->mat);
+    o->mat = m;
+    m->refs++;
     if (o->kind == RT_SHAPE_BOOLEAN) {
-        set_material_tree(o->a, m);
-        set_material_tree(o->b, m);
+        set_material_tree(o->u.csg->a, m);
+        set_material_tree(o->u.csg->b, m);
     }
 }
 
@@ -145,10 +207,16 @@ rt_status rt_object_set_material(rt_object *obj, const rt_material *material)
         return RT_ERR_INVALID_ARGUMENT;
     if (obj->frozen)
         return RT_ERR_SCENE_COMMITTED;
+    rt__material_ref *m;
     st = rt_material_validate(material);
     if (st != RT_OK)
         return st;
-    set_material_tree(obj, material);
+    m = rt__malloc(sizeof *m);
+    if (m == NULL)
+        return RT_ERR_OUT_OF_MEMORY;
+    m->m = *material;
+    m->refs = 0;
+    set_material_tree(obj, m);
     return RT_OK;
 }
 
@@ -156,7 +224,7 @@ rt_status rt_object_get_material(const rt_object *obj, rt_material *out)
 {
     if (obj == NULL || out == NULL)
         return RT_ERR_INVALID_ARGUMENT;
-    *out = obj->material;
+    *out = obj->mat->m;
     return RT_OK;
 }
 
@@ -195,17 +263,17 @@ static rt_box local_bounds(const rt_object *o, int solid)
         b.lo.z = b.hi.z = 0;
         break;
     case RT_SHAPE_TORUS:
-        e = 1 + o->param;
-        b.lo = rt_vec3_make(-e, -e, -o->param);
-        b.hi = rt_vec3_make(e, e, o->param);
+        e = 1 + o->u.param;
+        b.lo = rt_vec3_make(-e, -e, -o->u.param);
+        b.hi = rt_vec3_make(e, e, o->u.param);
         break;
     case RT_SHAPE_BOOLEAN: {
-        rt_box ba = parent_bounds(o->a, 1), bb = parent_bounds(o->b, 1);
+        rt_box ba = parent_bounds(o->u.csg->a, 1), bb = parent_bounds(o->u.csg->b, 1);
         b = ba;
-        if (o->op == RT_CSG_UNION) {
+        if (o->u.csg->op == RT_CSG_UNION) {
             b.lo = rt_vec3_make(fmin(ba.lo.x, bb.lo.x), fmin(ba.lo.y, bb.lo.y), fmin(ba.lo.z, bb.lo.z));
             b.hi = rt_vec3_make(fmax(ba.hi.x, bb.hi.x), fmax(ba.hi.y, bb.hi.y), fmax(ba.hi.z, bb.hi.z));
-        } else if (o->op == RT_CSG_INTERSECTION) {
+        } else if (o->u.csg->op == RT_CSG_INTERSECTION) {
             b.lo = rt_vec3_make(fmax(ba.lo.x, bb.lo.x), fmax(ba.lo.y, bb.lo.y), fmax(ba.lo.z, bb.lo.z));
             b.hi = rt_vec3_make(fmin(ba.hi.x, bb.hi.x), fmin(ba.hi.y, bb.hi.y), fmin(ba.hi.z, bb.hi.z));
         }
@@ -222,6 +290,7 @@ static rt_box local_bounds(const rt_object *o, int solid)
 static rt_box parent_bounds(const rt_object *o, int solid)
 {
     rt_box g = local_bounds(o, solid), w;
+    rt_mat4 ctm = ctm_of(o);
     double c[3], e[3], lo[3], hi[3];
     int i, j;
     lo[0] = g.lo.x; lo[1] = g.lo.y; lo[2] = g.lo.z;
@@ -231,9 +300,9 @@ static rt_box parent_bounds(const rt_object *o, int solid)
         else { c[i] = 0.5 * (lo[i] + hi[i]); e[i] = 0.5 * (hi[i] - lo[i]); }
     }
     for (i = 0; i < 3; i++) {
-        double ci = o->ctm.m[i][3], ei = 0;
+        double ci = ctm.m[i][3], ei = 0;
         for (j = 0; j < 3; j++) {
-            double a = o->ctm.m[i][j];
+            double a = ctm.m[i][j];
             if (a == 0)
                 continue;          /* 0 · ∞ contributes nothing */
             ci += a * c[j];
@@ -266,7 +335,7 @@ int rt__shape_hit(const rt_object *o, const rt_ray *g, rt_hitinfo hits[RT_MAX_SH
     case RT_SHAPE_SPHERE:
         return rt_sphere_hit(g, hits);
     case RT_SHAPE_TAPERED_CYLINDER:
-        return rt_tapered_cylinder_hit(o->param, o->flags, g, hits);
+        return rt_tapered_cylinder_hit(o->u.param, o->flags, g, hits);
     case RT_SHAPE_CUBE:
         return rt_cube_hit(g, hits);
     case RT_SHAPE_PLANE:
@@ -276,7 +345,7 @@ int rt__shape_hit(const rt_object *o, const rt_ray *g, rt_hitinfo hits[RT_MAX_SH
     case RT_SHAPE_DISK:
         return rt_disk_hit(g, hits);
     case RT_SHAPE_TORUS:
-        return rt_torus_hit(o->param, g, hits);
+        return rt_torus_hit(o->u.param, g, hits);
     default:
         return 0;
     }
@@ -285,7 +354,7 @@ int rt__shape_hit(const rt_object *o, const rt_ray *g, rt_hitinfo hits[RT_MAX_SH
 void rt__hit_to_world(const rt_object *o, const rt_ray *world, rt_hitinfo *hit)
 {
     hit->point = rt_ray_at(world, hit->t);
-    hit->normal = rt_vec3_normalize(rt_mat4_transform_transposed(&o->inv, hit->normal));
+    hit->normal = rt_vec3_normalize(rt__object_normal_out(o, hit->normal));
     hit->object = o;
 }
 

@@ -6,40 +6,83 @@
 #include "core/alloc.h"
 #include "scene/trace.h"
 
-struct rt_object {
-    rt_shape_kind kind;
-    unsigned flags;        /* tapered cylinder: RT_CYL_OPEN_*               */
-    double param;          /* taper s, or torus minor radius r             */
-    int owned;             /* belongs to a scene                            */
-    int frozen;            /* its scene is committed                        */
-    int casts_shadow;      /* blocks shadow feelers (default 1)             */
-    double cond;           /* ‖A‖∞‖A⁻¹‖∞ of the CTM's 3×3 part A            */
-    double world_cond;     /* product of cond along the CSG chain to the
-                              world, set at scene commit                    */
-    int similarity;        /* CTM = translate(ctm[.][3]) · scale(ctm[0][0]):
-                              the generic ray is (S − T)/s, c/s             */
+/* A general CTM and its inverse: allocated only for objects whose CTM is
+ * not a similarity (translation + uniform scale). */
+typedef struct rt__affine {
     rt_mat4 ctm;           /* M                                             */
     rt_mat4 inv;           /* M⁻¹, cached by rt_object_set_transform        */
-    rt_material material;
-    /* boolean objects only (kind RT_SHAPE_BOOLEAN) */
+} rt__affine;
+
+/* A material shared by reference: by the leaves of a boolean object given
+ * one material, and by every object of a scene with equal coefficients
+ * (merged at commit).  The default material is one static block. */
+typedef struct rt__material_ref {
+    rt_material m;
+    size_t refs;
+} rt__material_ref;
+
+/* A boolean object's operands (allocated for boolean objects only). */
+typedef struct rt__csg {
     rt_csg_op op;
     rt_object *a, *b;
+} rt__csg;
+
+/* Sized to what the object uses: 72 bytes on LP64, plus the affine block
+ * for a general CTM (256 bytes) and a material block when not shared. */
+struct rt_object {
+    unsigned int kind : 8;      /* rt_shape_kind                            */
+    unsigned int flags : 8;     /* tapered cylinder: RT_CYL_OPEN_*          */
+    unsigned int owned : 1;     /* belongs to a scene or a boolean object   */
+    unsigned int frozen : 1;    /* its scene is committed, or an operand    */
+    unsigned int casts_shadow : 1; /* blocks shadow feelers (default 1)     */
+    float world_cond;      /* ‖A‖∞‖A⁻¹‖∞ multiplied down the CSG chain to the
+                              world (A: the CTM's 3×3 part), set at commit;
+                              only sizes the secondary-ray offset, so single
+                              precision is plenty                          */
+    double t[3], s, inv_s; /* CTM = translate(t) · scale(s) when affine is NULL */
+    rt__affine *affine;    /* NULL for a similarity                          */
+    rt__material_ref *mat; /* never NULL                                     */
+    union {
+        double param;      /* taper s, or torus minor radius r              */
+        rt__csg *csg;      /* RT_SHAPE_BOOLEAN                               */
+    } u;
 };
+
+RT_INTERNAL extern rt__material_ref rt__default_material;
+
+static inline const rt_material *rt__object_material(const rt_object *o)
+{
+    return &o->mat->m;
+}
 
 /* The world ray in the object's generic coordinates (same t). */
 static inline rt_ray rt__object_generic_ray(const rt_object *o, const rt_ray *world)
 {
-    if (o->similarity) {
+    if (o->affine == NULL) {
         /* fewer operations, and one rounding less than the matrix form */
-        double k = o->inv.m[0][0];
-        return rt_ray_make(rt_vec3_make((world->start.x - o->ctm.m[0][3]) * k,
-                                        (world->start.y - o->ctm.m[1][3]) * k,
-                                        (world->start.z - o->ctm.m[2][3]) * k),
+        double k = o->inv_s;
+        return rt_ray_make(rt_vec3_make((world->start.x - o->t[0]) * k,
+                                        (world->start.y - o->t[1]) * k,
+                                        (world->start.z - o->t[2]) * k),
                            rt_vec3_scale(world->dir, k));
     }
-    return rt_ray_make(rt_mat4_transform_point(&o->inv, world->start),
-                       rt_mat4_transform_dir(&o->inv, world->dir));
+    return rt_ray_make(rt_mat4_transform_point(&o->affine->inv, world->start),
+                       rt_mat4_transform_dir(&o->affine->inv, world->dir));
 }
+
+/* A normal of o's generic space in o's parent space, M⁻ᵀ n (not normalised;
+ * a similarity only scales it, which the final normalisation undoes). */
+static inline rt_vec3 rt__object_normal_out(const rt_object *o, rt_vec3 n)
+{
+    return o->affine == NULL ? n : rt_mat4_transform_transposed(&o->affine->inv, n);
+}
+
+/* A fresh object of `kind`: identity CTM, the default material. */
+RT_INTERNAL void rt__object_init(rt_object *o, rt_shape_kind kind);
+/* ‖A‖∞‖A⁻¹‖∞ of the object's own CTM. */
+RT_INTERNAL double rt__object_condition(const rt_object *o);
+/* Drops one reference to a material block (frees it at zero). */
+RT_INTERNAL void rt__material_release(rt__material_ref *m);
 
 /* Hits of a generic ray with the object's generic shape (generic points and
  * normals), t > 0, increasing; returns the count (<= RT_MAX_SHAPE_HITS). */

@@ -201,6 +201,9 @@ static rt_status build_acceleration(rt_scene *s)
             goto done;
         for (i = 0; i < nb; i++)
             ordered[i] = bounded[bvh.items[i]];
+        /* the leaves index `ordered` directly from here on */
+        rt__free(bvh.items);
+        bvh.items = NULL;
     }
     s->bvh = bvh;
     s->bvh_objects = ordered;
@@ -221,31 +224,113 @@ done:
 /* Each leaf's world_cond: the condition numbers multiplied down its chain. */
 static void set_world_cond(rt_object *o, double parent)
 {
-    o->world_cond = parent * o->cond;
+    double cond = parent * rt__object_condition(o);
+    o->world_cond = (float)cond;
     if (o->kind == RT_SHAPE_BOOLEAN) {
-        set_world_cond(o->a, o->world_cond);
-        set_world_cond(o->b, o->world_cond);
+        set_world_cond(o->u.csg->a, cond);
+        set_world_cond(o->u.csg->b, cond);
     }
 }
 
 static int any_transparent(const rt_object *o)
 {
     if (o->kind == RT_SHAPE_BOOLEAN)
-        return any_transparent(o->a) || any_transparent(o->b);
-    return !is_black(o->material.transparency);
+        return any_transparent(o->u.csg->a) || any_transparent(o->u.csg->b);
+    return !is_black(rt__object_material(o)->transparency);
+}
+
+/* ---- one block per distinct material ------------------------------------ */
+
+static uint64_t mix_bits(uint64_t h, double v)
+{
+    uint64_t b;
+    if (v == 0) v = 0;           /* −0 and +0 are the same coefficient */
+    memcpy(&b, &v, sizeof b);
+    h ^= b + 0x9e3779b97f4a7c15ULL + (h << 6) + (h >> 2);
+    return h;
+}
+
+static uint64_t material_hash(const rt_material *m)
+{
+    const rt_color *c[] = {&m->ambient, &m->diffuse, &m->specular, &m->emissive,
+                           &m->reflectivity, &m->transparency};
+    uint64_t h = (uint64_t)m->fresnel;
+    size_t i;
+    for (i = 0; i < sizeof c / sizeof c[0]; i++)
+        h = mix_bits(mix_bits(mix_bits(h, c[i]->r), c[i]->g), c[i]->b);
+    return mix_bits(mix_bits(h, m->shininess), m->ior);
+}
+
+static int color_eq(rt_color a, rt_color b) { return a.r == b.r && a.g == b.g && a.b == b.b; }
+
+static int material_eq(const rt_material *a, const rt_material *b)
+{
+    return color_eq(a->ambient, b->ambient) && color_eq(a->diffuse, b->diffuse) &&
+           color_eq(a->specular, b->specular) && color_eq(a->emissive, b->emissive) &&
+           color_eq(a->reflectivity, b->reflectivity) &&
+           color_eq(a->transparency, b->transparency) && a->shininess == b->shininess &&
+           a->ior == b->ior && (a->fresnel != 0) == (b->fresnel != 0);
+}
+
+typedef struct material_set {
+    rt__material_ref **slot;   /* open addressing, power-of-two size */
+    size_t mask;
+} material_set;
+
+static size_t count_objects(const rt_object *o)
+{
+    return o->kind == RT_SHAPE_BOOLEAN
+               ? 1 + count_objects(o->u.csg->a) + count_objects(o->u.csg->b) : 1;
+}
+
+/* Points every object with a material equal to an earlier one at that one
+ * (shading reads one block per material; duplicates are freed). */
+static void share_materials(material_set *set, rt_object *o)
+{
+    if (o->kind == RT_SHAPE_BOOLEAN) {
+        share_materials(set, o->u.csg->a);
+        share_materials(set, o->u.csg->b);
+    }
+    if (o->mat != &rt__default_material) {
+        size_t k = (size_t)material_hash(&o->mat->m) & set->mask;
+        while (set->slot[k] != NULL && set->slot[k] != o->mat &&
+               !material_eq(&set->slot[k]->m, &o->mat->m))
+            k = (k + 1) & set->mask;
+        if (set->slot[k] == NULL) {
+            set->slot[k] = o->mat;
+        } else if (set->slot[k] != o->mat) {
+            set->slot[k]->refs++;
+            rt__material_release(o->mat);
+            o->mat = set->slot[k];
+        }
+    }
 }
 
 rt_status rt_scene_commit(rt_scene *scene)
 {
-    size_t i;
+    size_t i, n = 0, size = 16;
+    material_set set;
+    rt_status st;
     if (scene == NULL)
         return RT_ERR_INVALID_ARGUMENT;
-    rt_status st;
     if (scene->committed)
         return RT_OK;
+    for (i = 0; i < scene->object_count; i++)
+        n += count_objects(scene->objects[i]);
+    while (size < 2 * n)
+        size *= 2;
+    set.slot = rt__calloc(size, sizeof *set.slot);
+    if (set.slot == NULL)
+        return RT_ERR_OUT_OF_MEMORY;
+    set.mask = size - 1;
     st = build_acceleration(scene);
-    if (st != RT_OK)
+    if (st != RT_OK) {
+        rt__free(set.slot);
         return st;
+    }
+    for (i = 0; i < scene->object_count; i++)
+        share_materials(&set, scene->objects[i]);
+    rt__free(set.slot);
     scene->has_transparency = 0;
     for (i = 0; i < scene->object_count; i++) {
         scene->objects[i]->frozen = 1;
@@ -376,7 +461,7 @@ int rt__scene_closest(const rt_scene *s, const rt_ray *ray, rt_hitinfo *hit, rt_
 /* What a feeler keeps crossing one surface of `leaf`; 0 when opaque. */
 static rt_color crossing(const rt_object *leaf)
 {
-    return leaf->material.transparency;
+    return rt__object_material(leaf)->transparency;
 }
 
 

@@ -17,7 +17,7 @@ static double max_channel(rt_color c)
 static rt_color shade_local(const rt_scene *s, const rt_ray *ray, const rt_hitinfo *h,
                             rt_vec3 v, rt__trace *tr)
 {
-    const rt_material *mat = &h->object->material;
+    const rt_material *mat = rt__object_material(h->object);
     rt_color c = rt_color_add(mat->emissive, rt_color_mul(s->ambient, mat->ambient));
     size_t i;
     for (i = 0; i < s->light_count; i++) {
@@ -53,7 +53,7 @@ rt_color rt__trace_ray(const rt_scene *s, const rt_ray *ray, const rt__path *pat
 
     if (!rt__scene_closest(s, ray, &h, tr))
         return s->background;
-    mat = &h.object->material;
+    mat = rt__object_material(h.object);
     d = rt_vec3_normalize(ray->dir);
     v = rt_vec3_neg(d);
     entering = h.is_entering;
