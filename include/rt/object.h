@@ -52,17 +52,22 @@ RT_API void rt_object_destroy(rt_object *obj);
 /* The object's shape. */
 RT_API rt_shape_kind rt_object_shape(const rt_object *obj);
 
-/* Sets the CTM and caches its inverse.  Refused, with the object unchanged:
- * RT_ERR_INVALID_ARGUMENT (NULL, or a last row other than 0 0 0 1),
- * RT_ERR_NOT_FINITE, RT_ERR_SINGULAR_MATRIX, RT_ERR_SCENE_COMMITTED. */
+/* Sets the CTM and caches its inverse.  A CTM that is only a translation
+ * and a uniform scale is stored as such (4 numbers, and a cheaper ray
+ * transform); any other takes a 256-byte block for the matrix and its
+ * inverse.  Refused, with the object unchanged: RT_ERR_INVALID_ARGUMENT
+ * (NULL, or a last row other than 0 0 0 1), RT_ERR_NOT_FINITE,
+ * RT_ERR_SINGULAR_MATRIX, RT_ERR_SCENE_COMMITTED, RT_ERR_OUT_OF_MEMORY. */
 RT_API rt_status rt_object_set_transform(rt_object *obj, const rt_mat4 *ctm);
 /* Copies the CTM / its cached inverse into *out. */
 RT_API rt_status rt_object_get_transform(const rt_object *obj, rt_mat4 *out);
 RT_API rt_status rt_object_get_inverse_transform(const rt_object *obj, rt_mat4 *out);
 
-/* Copies *material into the object (the caller keeps its own copy).
+/* Copies *material into the object (the caller keeps its own copy).  On a
+ * boolean object it becomes the material of every object in it.  Objects
+ * with equal materials share one copy once their scene is committed.
  * Refused, object unchanged: RT_ERR_INVALID_ARGUMENT, RT_ERR_NOT_FINITE
- * (see rt_material_validate), RT_ERR_SCENE_COMMITTED. */
+ * (see rt_material_validate), RT_ERR_SCENE_COMMITTED, RT_ERR_OUT_OF_MEMORY. */
 RT_API rt_status rt_object_set_material(rt_object *obj, const rt_material *material);
 RT_API rt_status rt_object_get_material(const rt_object *obj, rt_material *out);
 
