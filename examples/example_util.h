@@ -102,4 +102,28 @@ static int example_render(const char *name, const rt_scene *scene, const example
     printf("wrote %s (%dx%d, block %d)\n", o->out, o->width, o->height, o->block);
     return 0;
 }
+/* The whole of an example's main(): options, the scene from `build`
+ * (which adds the lights and objects and commits), the render, the file.
+ * `eye`, `look`, `view_angle` place the camera. */
+static int example_main(int argc, char **argv, const char *name, example_options o,
+                        rt_status (*build)(rt_scene *), rt_vec3 eye, rt_vec3 look,
+                        double view_angle)
+{
+    rt_scene *scene = NULL;
+    rt_status st;
+    int rc = example_parse(argc, argv, name, &o);
+    if (rc != 0)
+        return rc < 0 ? 0 : rc;
+    st = rt_scene_create(&scene);
+    if (st == RT_OK)
+        st = build(scene);
+    if (st != RT_OK) {
+        fprintf(stderr, "%s: %s\n", name, rt_status_string(st));
+        rt_scene_destroy(scene);
+        return 1;
+    }
+    rc = example_render(name, scene, &o, eye, look, view_angle);
+    rt_scene_destroy(scene);
+    return rc;
+}
 #endif

@@ -133,20 +133,5 @@ static rt_status build(rt_scene *scene)
 int main(int argc, char **argv)
 {
     example_options o = {960, 540, 1, "optics_csg.png"};
-    rt_scene *scene = NULL;
-    rt_status st;
-    int rc = example_parse(argc, argv, "optics_csg", &o);
-    if (rc != 0)
-        return rc < 0 ? 0 : rc;
-    st = rt_scene_create(&scene);
-    if (st == RT_OK)
-        st = build(scene);
-    if (st != RT_OK) {
-        fprintf(stderr, "optics_csg: %s\n", rt_status_string(st));
-        rt_scene_destroy(scene);
-        return 1;
-    }
-    rc = example_render("optics_csg", scene, &o, rt_vec3_make(0, 3.5, 10), rt_vec3_make(0, 1, 0), 42);
-    rt_scene_destroy(scene);
-    return rc;
+    return example_main(argc, argv, "optics_csg", o, build, rt_vec3_make(0, 3.5, 10), rt_vec3_make(0, 1, 0), 42);
 }

@@ -50,20 +50,5 @@ static rt_status build(rt_scene *scene)
 int main(int argc, char **argv)
 {
     example_options o = {960, 540, 1, "seed_scene.png"};
-    rt_scene *scene = NULL;
-    rt_status st;
-    int rc = example_parse(argc, argv, "seed_scene", &o);
-    if (rc != 0)
-        return rc < 0 ? 0 : rc;
-    st = rt_scene_create(&scene);
-    if (st == RT_OK)
-        st = build(scene);
-    if (st != RT_OK) {
-        fprintf(stderr, "seed_scene: %s\n", rt_status_string(st));
-        rt_scene_destroy(scene);
-        return 1;
-    }
-    rc = example_render("seed_scene", scene, &o, rt_vec3_make(0, 4, 12), rt_vec3_make(0, 1, 0), 35);
-    rt_scene_destroy(scene);
-    return rc;
+    return example_main(argc, argv, "seed_scene", o, build, rt_vec3_make(0, 4, 12), rt_vec3_make(0, 1, 0), 35);
 }

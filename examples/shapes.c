@@ -89,20 +89,5 @@ static rt_status build(rt_scene *scene)
 int main(int argc, char **argv)
 {
     example_options o = {960, 540, 1, "shapes.png"};
-    rt_scene *scene = NULL;
-    rt_status st;
-    int rc = example_parse(argc, argv, "shapes", &o);
-    if (rc != 0)
-        return rc < 0 ? 0 : rc;
-    st = rt_scene_create(&scene);
-    if (st == RT_OK)
-        st = build(scene);
-    if (st != RT_OK) {
-        fprintf(stderr, "shapes: %s\n", rt_status_string(st));
-        rt_scene_destroy(scene);
-        return 1;
-    }
-    rc = example_render("shapes", scene, &o, rt_vec3_make(0, 5, 11), rt_vec3_make(0, 0.9, 0), 40);
-    rt_scene_destroy(scene);
-    return rc;
+    return example_main(argc, argv, "shapes", o, build, rt_vec3_make(0, 5, 11), rt_vec3_make(0, 0.9, 0), 40);
 }
