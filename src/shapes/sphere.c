@@ -24,14 +24,15 @@ static double norm2_minus_one_accurate(rt_vec3 S)
  * cancels catastrophically for far origins (b² ≈ ac) and for grazing rays.
  * Here (Haines et al., Ray Tracing Gems ch. 7) the discriminant comes from the
  * ray's perpendicular offset l from the centre: disc = a (1 − |l|²), with
- * 1 − |l|² formed as (1 − |l|)(1 + |l|), which keeps full relative accuracy
- * near tangency; the two roots are then c/q and q/a (no cancellation).
+ * 1 − |l|² formed as (1 − |l|)(1 + |l|) near tangency, which keeps full
+ * relative accuracy there; the two roots are then c/q and q/a (no
+ * cancellation).
  */
 int rt__sphere_roots(const rt_ray *ray, double *t0_out, double *t1_out)
 {
     const rt_vec3 S = ray->start, c = ray->dir;
     double a = rt_vec3_dot(c, c);
-    double b, k, disc, q, t0, t1, len_l, cc;
+    double b, k, disc, q, t0, t1, cc;
     rt_vec3 l;
 
     if (!(a > 0) || !isfinite(a))
@@ -39,8 +40,14 @@ int rt__sphere_roots(const rt_ray *ray, double *t0_out, double *t1_out)
     b = -rt_vec3_dot(S, c);            /* the textbook's −b            */
     k = b / a;                         /* time of closest approach     */
     l = rt_vec3_add_scaled(S, c, k);   /* perpendicular offset         */
-    len_l = rt_vec3_length(l);
-    disc = a * ((1.0 - len_l) * (1.0 + len_l));
+    disc = 1.0 - rt_vec3_dot(l, l);
+    /* near tangency (|1 − l·l| small) the subtraction would keep only the
+     * rounding of l·l: factor it as (1 − |l|)(1 + |l|), exact when l is */
+    if (fabs(disc) < 0.5) {
+        double len_l = rt_vec3_length(l);
+        disc = (1.0 - len_l) * (1.0 + len_l);
+    }
+    disc *= a;
     if (!(disc >= 0) || !isfinite(disc))
         return 0;
     cc = rt_vec3_dot(S, S) - 1.0;
