@@ -30,8 +30,20 @@ typedef struct rt_render_stats {
  *   + Σ over lights with m·s > 0 whose shadow feeler is not blocked:
  *       I · (kd · (m·s) + ks · max(0, m·h)^f)
  * per R, G, B channel.  The shadow feeler runs from the hit point (offset
- * off the surface, see docs/numerics.md) to the light and is blocked by any
- * hit with 0 < t < 1.  Errors: RT_ERR_INVALID_ARGUMENT,
+ * off the surface, see docs/numerics.md) to the light; every surface it
+ * crosses with 0 < t < 1 multiplies the light by that surface's
+ * material.transparency — an opaque surface (transparency 0) blocks it, a
+ * glass sphere crossed twice keeps transparency² (POV-Ray's filtered
+ * shadows).  Shadow feelers are not refracted (no caustics).  Objects with
+ * rt_object_set_casts_shadow(obj, 0) are ignored by feelers.
+ * Then, while the ray tree is shallower than the scene's max_depth and the
+ * branch weight is at least its min_weight (rt_scene_set_trace_limits): the
+ * mirror ray d − 2(d·m)m weighted by reflectivity, and the refracted ray
+ * (Snell's law, with the index of the medium the ray is in tracked, total
+ * internal reflection sending all the energy to the mirror ray) weighted by
+ * transparency, optionally split by Schlick's Fresnel term (see
+ * rt/material.h).  A scene whose materials reflect and transmit nothing
+ * traces no secondary rays at all.  Errors: RT_ERR_INVALID_ARGUMENT,
  * RT_ERR_SCENE_NOT_COMMITTED.  A ray with NaN/Inf or zero direction sees the
  * background.  Thread-safe.
  */
