@@ -2,7 +2,7 @@
 # Installs the Debian packages rt's build, tests and demo need, if missing.
 # Usage: scripts/deps.sh [extra-package ...]   (root, or sudo available)
 set -euo pipefail
-pkgs=(cmake gcc make pkg-config libcmocka-dev libpng-dev "$@")
+pkgs=(cmake gcc make pkg-config libcmocka-dev libpng-dev valgrind "$@")
 missing=()
 for p in "${pkgs[@]}"; do
   dpkg -s "$p" >/dev/null 2>&1 || missing+=("$p")

@@ -2,10 +2,12 @@
 # Runs every test: gcc and clang builds with -Werror, the cmocka suite under
 # ctest normally and under AddressSanitizer + UndefinedBehaviorSanitizer, and
 # an example built out of tree against the installed package (CMake and
-# pkg-config).  Exits non-zero on the first failure.
+# pkg-config), ThreadSanitizer over the concurrency tests, valgrind over the
+# examples and a bounded libFuzzer run of each fuzz target.  Exits non-zero
+# on the first failure.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-scripts/deps.sh clang
+scripts/deps.sh clang libclang-rt-14-dev valgrind
 jobs=$(nproc)
 run() { echo "== $*" >&2; "$@"; }
 
@@ -31,4 +33,14 @@ run cmake --build "$prefix/build-examples" -j"$jobs"
 (cd "$prefix" && LD_LIBRARY_PATH="$prefix/lib" ./build-examples/minimal >/dev/null && test -s minimal.ppm)
 PKG_CONFIG_PATH="$prefix/lib/pkgconfig" run sh -c \
     "cc -std=c99 -Wall -Wextra -Wpedantic -Werror examples/minimal.c \$(pkg-config --cflags --libs rtrace_image rtrace) -o '$prefix/minimal-pc'"
+
+# 4. ThreadSanitizer: the concurrency tests (scripts/tsan.sh)
+run scripts/tsan.sh build/tsan
+
+# 5. valgrind memcheck over every example at 64x48 (scripts/valgrind.sh)
+run scripts/valgrind.sh build/valgrind
+
+# 6. libFuzzer targets, bounded (scripts/fuzz.sh; RT_FUZZ_SECONDS per target,
+#    default 60; the targets run side by side)
+run scripts/fuzz.sh "${RT_FUZZ_SECONDS:-60}" build/fuzz
 echo "all tests passed" >&2

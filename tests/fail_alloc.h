@@ -14,7 +14,7 @@ typedef struct fail_alloc {
     long peak;       /* most blocks live at once                             */
 } fail_alloc;
 
-static void *fail_alloc_fn(void *user, void *ptr, size_t old_size, size_t new_size)
+static inline void *fail_alloc_fn(void *user, void *ptr, size_t old_size, size_t new_size)
 {
     fail_alloc *fa = (fail_alloc *)user;
     long n;
@@ -45,14 +45,14 @@ static void *fail_alloc_fn(void *user, void *ptr, size_t old_size, size_t new_si
 }
 
 /* Zeroes the counters (not `live`) and arms the fail_at-th request. */
-static void fail_alloc_arm(fail_alloc *fa, long fail_at)
+static inline void fail_alloc_arm(fail_alloc *fa, long fail_at)
 {
     __atomic_store_n(&fa->requests, 0, __ATOMIC_SEQ_CST);
     __atomic_store_n(&fa->refused, 0, __ATOMIC_SEQ_CST);
     __atomic_store_n(&fa->fail_at, fail_at, __ATOMIC_SEQ_CST);
 }
 
-static void fail_alloc_disarm(fail_alloc *fa)
+static inline void fail_alloc_disarm(fail_alloc *fa)
 {
     __atomic_store_n(&fa->fail_at, 0, __ATOMIC_SEQ_CST);
 }

@@ -13,7 +13,7 @@
 
 static fail_alloc fa;
 
-enum { W = 12, H = 8, CHAIN = 24, LIGHTS = 10 };
+enum { W = 8, H = 6, CHAIN = 24, LIGHTS = 10 };
 
 typedef struct run {
     rt_status first;          /* the first error met, RT_OK if none        */
@@ -166,6 +166,8 @@ static void scenario(run *r)
     }
     assert_int_equal(rt_scene_set_ambient(s, rt_color_make(0.2, 0.2, 0.2)), RT_OK);
     assert_int_equal(rt_scene_set_background(s, rt_color_make(0.1, 0.2, 0.3)), RT_OK);
+    /* shallow ray trees keep the walk quick under the sanitizers */
+    assert_int_equal(rt_scene_set_trace_limits(s, 3, 1.0 / 255), RT_OK);
     CALL(rt_scene_commit(s), (void)0);
 
     /* tracing */

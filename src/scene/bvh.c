@@ -80,8 +80,9 @@ static size_t new_node(builder *b)
 
 static int bin_of(float c, float lo, float scale)
 {
-    int bi = (int)((c - lo) * scale);
-    return bi < 0 ? 0 : bi >= BINS ? BINS - 1 : bi;
+    float f = (c - lo) * scale;
+    /* compare before converting: a NaN or huge f has no int value */
+    return !(f >= 0) ? 0 : f >= BINS ? BINS - 1 : (int)f;
 }
 
 /* Builds the subtree over prims[first .. first+n); returns 0 on failure. */

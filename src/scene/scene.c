@@ -1,4 +1,5 @@
 /* rt_scene: the object and light lists, commit, closest-hit and shadow queries. */
+#include <float.h>
 #include <string.h>
 #include "scene/scene.h"
 #include "shapes/sphere.h"
@@ -154,10 +155,16 @@ rt_status rt_scene_set_trace_limits(rt_scene *scene, int max_depth, double min_w
     return RT_OK;
 }
 
+/* Bounds the BVH can hold: finite in its single-precision boxes.  Anything
+ * else (planes, objects beyond 3e38) is tested outside the BVH. */
 static int is_bounded(const rt_box *b)
 {
-    return isfinite(b->lo.x) && isfinite(b->lo.y) && isfinite(b->lo.z) &&
-           isfinite(b->hi.x) && isfinite(b->hi.y) && isfinite(b->hi.z);
+    double v[6] = {b->lo.x, b->lo.y, b->lo.z, b->hi.x, b->hi.y, b->hi.z};
+    int i;
+    for (i = 0; i < 6; i++)
+        if (!(fabs(v[i]) < FLT_MAX))
+            return 0;
+    return 1;
 }
 
 /* Splits the objects into the BVH's and the loose ones; on failure the

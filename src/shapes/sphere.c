@@ -51,6 +51,8 @@ int rt__sphere_roots(const rt_ray *ray, double *t0_out, double *t1_out)
     if (!(disc >= 0) || !isfinite(disc))
         return 0;
     cc = rt_vec3_dot(S, S) - 1.0;
+    if (!isfinite(cc))
+        return 0;                      /* |S|² overflows: beyond double range */
     /* below 1/2 the subtraction has cancelled bits away: redo it exactly */
     if (fabs(cc) < 0.5)
         cc = norm2_minus_one_accurate(S);

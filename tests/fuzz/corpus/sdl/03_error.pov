@@ -1,0 +1,3 @@
+camera { location <0,0,-3> look_at 0 }
+sphere { 0, 1 pigment { rgb 1 } }
+#error "stop"
