@@ -39,14 +39,21 @@ static void set_error(rt_sdl_error *e, rt_sdl_error_kind kind, const char *file,
     e->status = map[kind];
     e->line = line;
     e->column = col;
-    if (file != NULL) {
-        snprintf(e->file, sizeof e->file, "%s", file);
-        if (line > 0)
-            snprintf(e->message, sizeof e->message, "%s:%d:%d: error: %s", file, line, col, text);
-        else
-            snprintf(e->message, sizeof e->message, "%s: error: %s", file, text);
-    } else {
-        snprintf(e->message, sizeof e->message, "error: %s", text);
+    {
+        /* "file:line:col: error: text", cut to the buffer (by design) */
+        size_t n = 0, i;
+        int w = 0;
+        if (file != NULL) {
+            snprintf(e->file, sizeof e->file, "%s", file);
+            w = line > 0 ? snprintf(e->message, sizeof e->message, "%s:%d:%d: ", file, line, col)
+                         : snprintf(e->message, sizeof e->message, "%s: ", file);
+        }
+        n = w < 0 ? 0 : (size_t)w < sizeof e->message ? (size_t)w : sizeof e->message - 1;
+        for (i = 0; "error: "[i] != '\0' && n + 1 < sizeof e->message; i++)
+            e->message[n++] = "error: "[i];
+        for (i = 0; text[i] != '\0' && n + 1 < sizeof e->message; i++)
+            e->message[n++] = text[i];
+        e->message[n] = '\0';
     }
 }
 
