@@ -70,6 +70,17 @@ RT_API rt_status rt_set_allocator(rt_alloc_fn fn, void *user);
  */
 RT_API void rt_get_allocator(rt_alloc_fn *fn, void **user);
 
+/* Blocks from rt's allocator, for libraries built on rt (rtrace_sdl and
+ * rtrace_image allocate through these, so the host's function sees all of
+ * rt's memory) and for hosts that want the same.  malloc/calloc/realloc/
+ * free semantics: NULL on failure (realloc then leaves the block), calloc
+ * refuses count × size overflow, rt_free(NULL) does nothing.  A block must
+ * be freed with rt_free, never free(). */
+RT_API void *rt_malloc(size_t size);
+RT_API void *rt_calloc(size_t count, size_t size);
+RT_API void *rt_realloc(void *p, size_t size);
+RT_API void rt_free(void *p);
+
 #ifdef __cplusplus
 }
 #endif

@@ -123,3 +123,8 @@ void rt__free(void *p)
     (void)alloc_fn(alloc_user, h, *h + RT_HEADER, 0);
     LIVE_ADD(-1);
 }
+
+void *rt_malloc(size_t size) { return rt__malloc(size); }
+void *rt_calloc(size_t count, size_t size) { return rt__calloc(count, size); }
+void *rt_realloc(void *p, size_t size) { return rt__realloc_array(p, size, 1); }
+void rt_free(void *p) { rt__free(p); }

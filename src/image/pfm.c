@@ -11,6 +11,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "rt/alloc.h"
 #include "rt/image.h"
 #include "image_internal.h"
 
@@ -57,12 +58,12 @@ rt_status rt_image_write_pfm(const char *path, const float *rgb, int width,
         return st;
 
     count = (size_t)width * 3u;
-    row = (unsigned char *)malloc(count * 4u);
+    row = rt_malloc(count * 4u);
     if (row == NULL)
         return RT_ERR_OUT_OF_MEMORY;
     fp = rt__image_open_write(path);
     if (fp == NULL) {
-        free(row);
+        rt_free(row);
         return RT_ERR_IO;
     }
 
@@ -76,7 +77,7 @@ rt_status rt_image_write_pfm(const char *path, const float *rgb, int width,
         if (fwrite(row, 1, count * 4u, fp) != count * 4u)
             st = RT_ERR_IO;
     }
-    free(row);
+    rt_free(row);
     return rt__image_close_write(fp, path, st);
 }
 
@@ -164,10 +165,10 @@ rt_status rt__image_read_pfm(FILE *fp, int channels, float **rgb_out,
     if (!rt__image_has_bytes(fp, row_len * (size_t)h))
         return RT_ERR_IO;
     out = (float *)malloc((size_t)w * (size_t)h * 3u * sizeof *out);
-    row = (unsigned char *)malloc(row_len);
+    row = rt_malloc(row_len);
     if (out == NULL || row == NULL) {
         free(out);
-        free(row);
+        rt_free(row);
         return RT_ERR_OUT_OF_MEMORY;
     }
     /* The file stores the bottom row first. */
@@ -185,7 +186,7 @@ rt_status rt__image_read_pfm(FILE *fp, int channels, float **rgb_out,
             }
         }
     }
-    free(row);
+    rt_free(row);
     if (y >= 0) {
         free(out);
         return RT_ERR_IO;

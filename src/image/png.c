@@ -18,6 +18,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 
+#include "rt/alloc.h"
 #include "rt/image.h"
 #include "image_internal.h"
 
@@ -104,30 +105,30 @@ rt_status rt_image_write_png(const char *path, const float *rgb, int width,
     if (st != RT_OK)
         return st;
 #if RT_HAVE_PNG
-    row = (unsigned char *)malloc((size_t)width * 3u);
+    row = rt_malloc((size_t)width * 3u);
     if (row == NULL)
         return RT_ERR_OUT_OF_MEMORY;
     png = png_create_write_struct(PNG_LIBPNG_VER_STRING, NULL, error_fn,
                                   warning_fn);
     if (png == NULL) {
-        free(row);
+        rt_free(row);
         return RT_ERR_OUT_OF_MEMORY;
     }
     info = png_create_info_struct(png);
     if (info == NULL) {
         png_destroy_write_struct(&png, NULL);
-        free(row);
+        rt_free(row);
         return RT_ERR_OUT_OF_MEMORY;
     }
     fp = rt__image_open_write(path);
     if (fp == NULL) {
         png_destroy_write_struct(&png, &info);
-        free(row);
+        rt_free(row);
         return RT_ERR_IO;
     }
     st = write_body(png, info, fp, rgb, width, height, transfer, row);
     png_destroy_write_struct(&png, &info);
-    free(row);
+    rt_free(row);
     return rt__image_close_write(fp, path, st);
 #else
     return RT_ERR_UNSUPPORTED;
@@ -187,7 +188,7 @@ static rt_status read_body(png_structp png, png_infop info, FILE *fp,
         png_get_rowbytes(png, info) != row_len)
         return RT_ERR_IO;
     n = row_len * (size_t)h;
-    buf->bytes = (unsigned char *)malloc(n);
+    buf->bytes = rt_malloc(n);
     if (buf->bytes == NULL)
         return RT_ERR_OUT_OF_MEMORY;
     /* Every pass visits every row; the buffer keeps earlier passes. */
@@ -240,7 +241,7 @@ rt_status rt__image_read_png(FILE *fp, float **rgb_out, int *width,
     buf.out = NULL;
     st = read_body(png, info, fp, &buf, &w, &h);
     png_destroy_read_struct(&png, &info, NULL);
-    free(buf.bytes);
+    rt_free(buf.bytes);
     if (st != RT_OK) {
         free(buf.out);
         return st;

@@ -6,6 +6,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 
+#include "rt/alloc.h"
 #include "rt/image.h"
 #include "image_internal.h"
 
@@ -25,12 +26,12 @@ rt_status rt_image_write_ppm(const char *path, const float *rgb, int width,
         return st;
 
     row_len = (size_t)width * 3u;
-    row = (unsigned char *)malloc(row_len);
+    row = rt_malloc(row_len);
     if (row == NULL)
         return RT_ERR_OUT_OF_MEMORY;
     fp = rt__image_open_write(path);
     if (fp == NULL) {
-        free(row);
+        rt_free(row);
         return RT_ERR_IO;
     }
 
@@ -43,7 +44,7 @@ rt_status rt_image_write_ppm(const char *path, const float *rgb, int width,
         if (fwrite(row, 1, row_len, fp) != row_len)
             st = RT_ERR_IO;
     }
-    free(row);
+    rt_free(row);
     return rt__image_close_write(fp, path, st);
 }
 
@@ -91,10 +92,10 @@ rt_status rt__image_read_ppm(FILE *fp, float **rgb_out, int *width,
         return RT_ERR_IO;
 
     out = (float *)malloc(count * (size_t)h * sizeof *out);
-    row = (unsigned char *)malloc(row_len);
+    row = rt_malloc(row_len);
     if (out == NULL || row == NULL) {
         free(out);
-        free(row);
+        rt_free(row);
         return RT_ERR_OUT_OF_MEMORY;
     }
     for (y = 0; y < (int)h; ++y) {
@@ -111,7 +112,7 @@ rt_status rt__image_read_ppm(FILE *fp, float **rgb_out, int *width,
         if (i != count)
             break;
     }
-    free(row);
+    rt_free(row);
     if (y != (int)h) {
         free(out);
         return RT_ERR_IO;

@@ -1,4 +1,5 @@
 /* Bump allocator for the parser: freed all at once, or back to a mark. */
+#include "rt/alloc.h"
 #include <stdlib.h>
 #include <string.h>
 #include "sdl/sdl_internal.h"
@@ -23,7 +24,7 @@ void *rt__sdl_alloc(rt__sdl_ctx *c, rt__sdl_arena *a, size_t size)
         size_t want = size > RT_SDL_BLOCK_MIN ? size : RT_SDL_BLOCK_MIN;
         if (want > (size_t)-1 / 2)
             rt__sdl_oom(c);
-        b = malloc(RT_SDL_HEADER + want);
+        b = rt_malloc(RT_SDL_HEADER + want);
         if (b == NULL)
             rt__sdl_oom(c);
         b->prev = a->head;
@@ -59,7 +60,7 @@ void rt__sdl_arena_release(rt__sdl_arena *a, rt__sdl_mark m)
 {
     while (a->head != NULL && a->head != m.block) {
         rt__sdl_block *p = a->head->prev;
-        free(a->head);
+        rt_free(a->head);
         a->head = p;
     }
     if (a->head != NULL)
@@ -70,7 +71,7 @@ void rt__sdl_arena_free(rt__sdl_arena *a)
 {
     while (a->head != NULL) {
         rt__sdl_block *p = a->head->prev;
-        free(a->head);
+        rt_free(a->head);
         a->head = p;
     }
 }

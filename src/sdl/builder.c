@@ -1,5 +1,6 @@
 /* From parsed objects to rt objects: CTMs, CSG trees, texture inheritance
  * and the mapping of POV-Ray finishes onto rt_material. */
+#include "rt/alloc.h"
 #include <stdlib.h>
 #include <string.h>
 #include "sdl/sdl_internal.h"
@@ -48,7 +49,7 @@ static void pending_push(rt__sdl_ctx *c, rt_object *o)
 {
     if (c->pending_count == c->pending_cap) {
         size_t cap = c->pending_cap ? c->pending_cap * 2 : 16;
-        rt_object **p = realloc(c->pending, cap * sizeof *p);
+        rt_object **p = rt_realloc(c->pending, cap * sizeof *p);
         if (p == NULL) {
             rt_object_destroy(o);
             rt__sdl_oom(c);

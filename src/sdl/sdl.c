@@ -1,4 +1,5 @@
 /* The public API: options, loading, error reporting and the POV-Ray camera. */
+#include "rt/alloc.h"
 #include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
@@ -120,17 +121,17 @@ int rt__sdl_add_file(rt__sdl_ctx *c, const char *path, char *text, size_t len)
     const char *slash;
     if (c->file_count == c->file_cap) {
         int cap = c->file_cap > 0 && c->file_cap < (1 << 20) ? c->file_cap * 2 : 8;
-        rt__sdl_file **p = realloc(c->files, (size_t)(unsigned)cap * sizeof *p);
+        rt__sdl_file **p = rt_realloc(c->files, (size_t)(unsigned)cap * sizeof *p);
         if (p == NULL) {
-            free(text);
+            rt_free(text);
             rt__sdl_oom(c);
         }
         c->files = p;
         c->file_cap = cap;
     }
-    f = calloc(1, sizeof *f);
+    f = rt_calloc(1, sizeof *f);
     if (f == NULL) {
-        free(text);
+        rt_free(text);
         rt__sdl_oom(c);
     }
     f->text = text;
@@ -161,25 +162,25 @@ static void cleanup(rt__sdl_ctx *c, int failed)
     int k;
     for (i = 0; i < c->pending_count; i++)
         rt_object_destroy(c->pending[i]);
-    free(c->pending);
+    rt_free(c->pending);
     for (k = 0; k < c->frame_count; k++)
         if (c->frames[k].table != NULL) {
             rt__sdl_table_free(c->frames[k].table);
-            free(c->frames[k].table);
+            rt_free(c->frames[k].table);
         }
-    free(c->frames);
-    free(c->conds);
+    rt_free(c->frames);
+    rt_free(c->conds);
     for (k = 0; k < c->file_count; k++) {
-        free(c->files[k]->text);
-        free(c->files[k]);
+        rt_free(c->files[k]->text);
+        rt_free(c->files[k]);
     }
-    free(c->files);
+    rt_free(c->files);
     rt__sdl_table_free(&c->global);
     rt__sdl_arena_free(&c->perm);
     rt__sdl_arena_free(&c->temp);
     if (failed)
         rt_scene_destroy(c->scene);
-    free(c);
+    rt_free(c);
 }
 
 static void run(rt__sdl_ctx *c, const char *path, const char *text, const char *name)
@@ -247,7 +248,7 @@ static rt_status load(const char *path, const char *text, const char *name,
         if (err) err->status = RT_ERR_INVALID_ARGUMENT;
         return RT_ERR_INVALID_ARGUMENT;
     }
-    c = calloc(1, sizeof *c);
+    c = rt_calloc(1, sizeof *c);
     if (c == NULL) {
         set_error(err, RT_SDL_ERR_MEMORY, NULL, 0, 0, "out of memory");
         return RT_ERR_OUT_OF_MEMORY;
@@ -259,7 +260,7 @@ static rt_status load(const char *path, const char *text, const char *name,
     if (c->opts.image_width < 1 || c->opts.image_height < 1 || c->opts.max_include_depth < 1 ||
         c->opts.max_block_depth < 1 ||
         (c->opts.include_dir_count > 0 && c->opts.include_dirs == NULL)) {
-        free(c);
+        rt_free(c);
         set_error(err, RT_SDL_ERR_SEMANTIC, NULL, 0, 0, "invalid options");
         return RT_ERR_INVALID_ARGUMENT;
     }

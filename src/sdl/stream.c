@@ -1,6 +1,7 @@
 /* The token stream the parser reads: raw tokens with the directives
  * (#declare, #if, #macro, #include, ...) carried out and macro calls
  * expanded, over a stack of frames (files and macro bodies). */
+#include "rt/alloc.h"
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -22,14 +23,14 @@ static void push_frame(rt__sdl_ctx *c, int kind, rt__sdl_pos pos, int with_table
                      "(runaway recursion?)", c->opts.max_include_depth);
     if (c->frame_count == c->frame_cap) {
         int cap = c->frame_cap > 0 && c->frame_cap < (1 << 20) ? c->frame_cap * 2 : 16;
-        rt__sdl_frame *p = realloc(c->frames, (size_t)(unsigned)cap * sizeof *p);
+        rt__sdl_frame *p = rt_realloc(c->frames, (size_t)(unsigned)cap * sizeof *p);
         if (p == NULL)
             rt__sdl_oom(c);
         c->frames = p;
         c->frame_cap = cap;
     }
     if (with_table) {
-        t = calloc(1, sizeof *t);
+        t = rt_calloc(1, sizeof *t);
         if (t == NULL)
             rt__sdl_oom(c);
     }
@@ -52,7 +53,7 @@ static void pop_frame(rt__sdl_ctx *c)
     rt__sdl_frame *f = top(c);
     if (f->table != NULL) {
         rt__sdl_table_free(f->table);
-        free(f->table);
+        rt_free(f->table);
     }
     c->frame_count--;
 }
@@ -70,9 +71,9 @@ static char *read_file(const char *path, size_t *len_out, int *err)
         size_t n;
         if (cap - len < 4096) {
             size_t ncap = cap ? cap * 2 : 16384;
-            char *p = realloc(buf, ncap + 1);
+            char *p = rt_realloc(buf, ncap + 1);
             if (p == NULL) {
-                free(buf);
+                rt_free(buf);
                 fclose(fp);
                 *err = 2;
                 return NULL;
@@ -86,7 +87,7 @@ static char *read_file(const char *path, size_t *len_out, int *err)
             break;
     }
     if (ferror(fp)) {
-        free(buf);
+        rt_free(buf);
         fclose(fp);
         *err = 1;
         return NULL;
@@ -126,7 +127,7 @@ static int open_path(rt__sdl_ctx *c, const char *path, const rt__sdl_token *from
         return -1;
     }
     if (memchr(text, '\0', len) != NULL) {
-        free(text);
+        rt_free(text);
         rt__sdl_fail(c, RT_SDL_ERR_SYNTAX, from, "'%s' contains a NUL byte (not a text file?)", path);
     }
     return rt__sdl_add_file(c, path, text, len);   /* frees text on failure */
@@ -153,7 +154,7 @@ void rt__sdl_open_file(rt__sdl_ctx *c, const char *path, const rt__sdl_token *fr
 void rt__sdl_open_string(rt__sdl_ctx *c, const char *text, const char *name)
 {
     size_t len = strlen(text);
-    char *copy = malloc(len + 1);
+    char *copy = rt_malloc(len + 1);
     int f;
     if (copy == NULL)
         rt__sdl_oom(c);
@@ -260,7 +261,7 @@ static void push_cond(rt__sdl_ctx *c, const rt__sdl_token *at)
 {
     if (c->cond_count == c->cond_cap) {
         int cap = c->cond_cap > 0 && c->cond_cap < (1 << 20) ? c->cond_cap * 2 : 16;
-        rt__sdl_cond *p = realloc(c->conds, (size_t)(unsigned)cap * sizeof *p);
+        rt__sdl_cond *p = rt_realloc(c->conds, (size_t)(unsigned)cap * sizeof *p);
         if (p == NULL)
             rt__sdl_oom(c);
         c->conds = p;
