@@ -5,9 +5,12 @@
 
 #define BINS 16
 #define MAX_LEAF 8          /* a leaf never holds more, but for depth limits */
-/* SAH costs relative to one object test: a node visit costs about one
- * box test, which is cheaper than the cheapest shape. */
-#define COST_TRAVERSE 0.5
+/* SAH cost of a node visit relative to one object test.  Measured on
+ * 1920×1080 primary rays over 10⁴ and 10⁶ spheres (bench/spheres.c): 0.5,
+ * 1 and 2 are within the machine's noise in speed, while the memory per
+ * object falls from 175 to 163 to 138 bytes; 1 keeps leaves small for the
+ * costlier shapes (the torus). */
+#define COST_TRAVERSE 1.0
 
 /* What the builder moves around: the box (already rounded outward to the
  * floats the nodes store), its centre and the caller's index.  Kept in one
