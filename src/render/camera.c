@@ -63,14 +63,16 @@ void rt__camera_prepare(const rt_camera *cam, int width, int height, rt__camera_
     f->cam = cam;
     f->H = tan(0.5 * cam->view_angle * deg);
     f->W = f->H * cam->aspect;
-    f->width = width;
-    f->height = height;
+    /* a = W (2x/width − 1) = x · 2W/width − W, and likewise for b: the
+     * per-ray cost is then two multiply-adds */
+    f->ax = 2.0 * f->W / width;
+    f->by = 2.0 * f->H / height;
 }
 
 rt_ray rt__camera_frame_ray(const rt__camera_frame *f, double x, double y)
 {
     const rt_camera *cam = f->cam;
-    double a = f->W * (2.0 * x / f->width - 1.0), b = f->H * (1.0 - 2.0 * y / f->height);
+    double a = x * f->ax - f->W, b = f->H - y * f->by;
     rt_vec3 d = rt_vec3_neg(cam->n);
     d = rt_vec3_add_scaled(d, cam->u, a);
     d = rt_vec3_add_scaled(d, cam->v, b);

@@ -6,7 +6,7 @@
 typedef struct rt__camera_frame {
     const rt_camera *cam;
     double W, H;           /* half-width and half-height of the image plane */
-    int width, height;
+    double ax, by;         /* 2W/width, 2H/height                          */
 } rt__camera_frame;
 RT_INTERNAL void rt__camera_prepare(const rt_camera *cam, int width, int height,
                                     rt__camera_frame *f);

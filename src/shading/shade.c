@@ -9,7 +9,9 @@
 
 static double max_channel(rt_color c)
 {
-    return fmax(c.r, fmax(c.g, c.b));
+    /* (selects, not fmax: that is a libm call here and this is per ray) */
+    double m = c.r > c.g ? c.r : c.g;
+    return m > c.b ? m : c.b;
 }
 
 /* The local illumination at world hit `h` (normal already facing the viewer

@@ -35,7 +35,8 @@ static double root_ulps(rt_shape_kind k)
 
 static double max_abs(rt_vec3 v)
 {
-    return fmax(fabs(v.x), fmax(fabs(v.y), fabs(v.z)));
+    double x = fabs(v.x), y = fabs(v.y), z = fabs(v.z), m = x > y ? x : y;
+    return m > z ? m : z;
 }
 
 double rt__spawn_offset(const rt_ray *ray, const rt_hitinfo *hit)
