@@ -3,23 +3,8 @@
 #include "test_util.h"
 #include "rt/shapes.h"
 
-/* Exact distance in ulps between two finite doubles. */
-static uint64_t cube_ulps_apart(double a, double b)
-{
-    int64_t ia, ib;
-    memcpy(&ia, &a, sizeof ia);
-    memcpy(&ib, &b, sizeof ib);
-    if (ia < 0) ia = INT64_MIN - ia;
-    if (ib < 0) ib = INT64_MIN - ib;
-    return ia > ib ? (uint64_t)ia - (uint64_t)ib : (uint64_t)ib - (uint64_t)ia;
-}
-
-#define assert_close_ulps(a, b, n) do { \
-        double a_ = (a), b_ = (b); \
-        if (!(cube_ulps_apart(a_, b_) <= (uint64_t)(n))) \
-            fail_msg("%s = %.17g, expected %.17g (%llu ulps apart, allowed %d)", \
-                     #a, a_, b_, (unsigned long long)cube_ulps_apart(a_, b_), (int)(n)); \
-    } while (0)
+/* exact ulp distance: test_util.h */
+#define assert_close_ulps(a, b, n) assert_ulps(a, b, n)
 
 static int cube(double sx, double sy, double sz, double cx, double cy, double cz,
                 rt_hitinfo h[2])

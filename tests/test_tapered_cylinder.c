@@ -5,25 +5,8 @@
 
 /* ---- helpers ---------------------------------------------------------- */
 
-/* Exact distance in ulps between two finite doubles (integer arithmetic:
- * no rounding of the distance itself). */
-static uint64_t cyl_ulps_apart(double a, double b)
-{
-    int64_t ia, ib;
-    memcpy(&ia, &a, sizeof ia);
-    memcpy(&ib, &b, sizeof ib);
-    if (ia < 0) ia = INT64_MIN - ia;
-    if (ib < 0) ib = INT64_MIN - ib;
-    return ia > ib ? (uint64_t)ia - (uint64_t)ib : (uint64_t)ib - (uint64_t)ia;
-}
-
-/* |a − b| within n ulps (relative 4 ulps is the project's bar). */
-#define assert_close_ulps(a, b, n) do { \
-        double a_ = (a), b_ = (b); \
-        if (!(cyl_ulps_apart(a_, b_) <= (uint64_t)(n))) \
-            fail_msg("%s = %.17g, expected %.17g (%llu ulps apart, allowed %d)", \
-                     #a, a_, b_, (unsigned long long)cyl_ulps_apart(a_, b_), (int)(n)); \
-    } while (0)
+/* |a − b| within n ulps, exactly (test_util.h); 4 ulps is the project's bar */
+#define assert_close_ulps(a, b, n) assert_ulps(a, b, n)
 
 static rt_ray ray(double sx, double sy, double sz, double cx, double cy, double cz)
 {
