@@ -1,5 +1,6 @@
 /* The camera of Hill & Kelley's Camera class: set, slide, roll, pitch, yaw,
  * and the ray through an image position. */
+#include <float.h>
 #include "rt/camera.h"
 #include "render/camera.h"
 
@@ -22,8 +23,9 @@ rt_status rt_camera_look_at(rt_camera *cam, rt_vec3 eye, rt_vec3 look, rt_vec3 u
     n = rt_vec3_normalize(n);
     u = rt_vec3_cross(up, n);
     /* up parallel to the view direction leaves no horizontal: |up × n| is
-     * then rounding noise relative to |up| */
-    if (!(rt_vec3_length(u) > 1e-12 * rt_vec3_length(up)) || !isfinite(rt_vec3_length(u)))
+     * then rounding noise, a few ulps of |up| (n is a unit vector) */
+    if (!(rt_vec3_length(u) > 16 * DBL_EPSILON * rt_vec3_length(up)) ||
+        !isfinite(rt_vec3_length(u)))
         return RT_ERR_INVALID_ARGUMENT;
     u = rt_vec3_normalize(u);
     v = rt_vec3_cross(n, u);
