@@ -260,6 +260,14 @@ fail:
     return RT_ERR_OUT_OF_MEMORY;
 }
 
+void rt__bvh_node_from_box(rt__bvh_node *n, const rt_box *box)
+{
+    memset(n, 0, sizeof *n);
+    n->lo[0] = round_down(box->lo.x); n->hi[0] = round_up(box->hi.x);
+    n->lo[1] = round_down(box->lo.y); n->hi[1] = round_up(box->hi.y);
+    n->lo[2] = round_down(box->lo.z); n->hi[2] = round_up(box->hi.z);
+}
+
 void rt__bvh_release(rt__bvh *bvh)
 {
     rt__free(bvh->nodes);

@@ -27,6 +27,9 @@ typedef struct rt__bvh {
 /* Builds over boxes[0..n).  On failure (out of memory) *bvh is empty. */
 RT_INTERNAL rt_status rt__bvh_build(rt__bvh *bvh, const rt_box *boxes, size_t n);
 RT_INTERNAL void rt__bvh_release(rt__bvh *bvh);
+/* A leaf-less node holding `box` rounded outward (infinite sides stay
+ * infinite), for a single slab test with rt__bvh_enter. */
+RT_INTERNAL void rt__bvh_node_from_box(rt__bvh_node *n, const rt_box *box);
 
 /* A ray prepared for slab tests: start, reciprocal direction, and for each
  * axis which of lo/hi is met first (an index into the node's lo/hi floats

@@ -50,6 +50,12 @@ rt_status rt_object_create_csg(rt_csg_op op, rt_object *a, rt_object *b, rt_obje
     csg->op = op;
     csg->a = a;
     csg->b = b;
+    /* operands are frozen from here on, so their bounds are too */
+    {
+        rt_box ba = rt__object_solid_bounds(a), bb = rt__object_solid_bounds(b);
+        rt__bvh_node_from_box(&csg->box_a, &ba);
+        rt__bvh_node_from_box(&csg->box_b, &bb);
+    }
     o->u.csg = csg;
     a->owned = b->owned = 1;
     a->frozen = b->frozen = 1;   /* operands change only through the whole */
@@ -150,10 +156,30 @@ int rt__object_collect(const rt_object *o, const rt_ray *ray, rt__trace *tr,
         return 1;
     }
     tr->stats.shape_tests[RT_SHAPE_BOOLEAN]++;
-    if (!rt__object_collect(o->u.csg->a, &local, tr, base, &na, &in_a) ||
-        !rt__object_collect(o->u.csg->b, &local, tr, base + na, &nb, &in_b) ||
-        !rt__trace_reserve(tr, base + 2 * (na + nb)))
-        return 0;
+    {
+        /* An operand whose box the ray (t >= 0) misses has no hits and the
+         * ray does not start inside it; the slab test is conservative, so
+         * this changes no result, only skips work. */
+        const rt__csg *g = o->u.csg;
+        rt__bvh_ray br;
+        int meets_a, meets_b;
+        rt__bvh_ray_init(&br, local.start, local.dir);
+        meets_a = rt__bvh_enter(&g->box_a, &br, INFINITY) < INFINITY;
+        na = nb = 0;
+        in_a = in_b = 0;
+        if (!meets_a && g->op != RT_CSG_UNION) {
+            *count = 0;              /* a ∩ b and a − b lie inside a */
+            *inside = 0;
+            return 1;
+        }
+        meets_b = rt__bvh_enter(&g->box_b, &br, INFINITY) < INFINITY;
+        if (meets_a && !rt__object_collect(g->a, &local, tr, base, &na, &in_a))
+            return 0;
+        if (meets_b && !rt__object_collect(g->b, &local, tr, base + na, &nb, &in_b))
+            return 0;
+        if (!rt__trace_reserve(tr, base + 2 * (na + nb)))
+            return 0;
+    }
     m = merge(o->u.csg->op, tr->hits, base, na, base + na, nb, base + na + nb, in_a, in_b);
     for (k = 0; k < m; k++) {
         rt_hitinfo *h = &tr->hits[base + k];

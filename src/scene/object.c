@@ -321,6 +321,11 @@ rt_box rt__object_parent_bounds(const rt_object *o)
     return parent_bounds(o, 0);
 }
 
+rt_box rt__object_solid_bounds(const rt_object *o)
+{
+    return parent_bounds(o, 1);
+}
+
 rt_status rt_object_bounds(const rt_object *obj, rt_box *out)
 {
     if (obj == NULL || out == NULL)

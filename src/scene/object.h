@@ -5,6 +5,7 @@
 #include "rt/csg.h"
 #include "core/alloc.h"
 #include "scene/trace.h"
+#include "scene/bvh.h"
 
 /* A general CTM and its inverse: allocated only for objects whose CTM is
  * not a similarity (translation + uniform scale). */
@@ -25,6 +26,10 @@ typedef struct rt__material_ref {
 typedef struct rt__csg {
     rt_csg_op op;
     rt_object *a, *b;
+    /* the operands' solid bounds in the boolean object's space, as BVH
+     * nodes: a ray that misses one skips it (and, for an intersection or
+     * the first operand of a difference, the whole object) */
+    rt__bvh_node box_a, box_b;
 } rt__csg;
 
 /* Sized to what the object uses: 72 bytes on LP64, plus the affine block
@@ -76,6 +81,10 @@ static inline rt_vec3 rt__object_normal_out(const rt_object *o, rt_vec3 n)
 {
     return o->affine == NULL ? n : rt_mat4_transform_transposed(&o->affine->inv, n);
 }
+
+/* Bounds of the solid (the plane's half-space, not its surface) in o's
+ * parent space. */
+RT_INTERNAL rt_box rt__object_solid_bounds(const rt_object *o);
 
 /* A fresh object of `kind`: identity CTM, the default material. */
 RT_INTERNAL void rt__object_init(rt_object *o, rt_shape_kind kind);
