@@ -2,11 +2,13 @@
 #include <string.h>
 #include "scene/object.h"
 #include "scene/intersection.h"
+#include "shading/material.h"
 
 /* The material every object starts with (rt_material_init's); its count
  * is never used: it is static and never freed. */
 rt__material_ref rt__default_material = {
-    {{0.1, 0.1, 0.1}, {0.7, 0.7, 0.7}, {0, 0, 0}, {0, 0, 0}, 1, {0, 0, 0}, {0, 0, 0}, 1, 0}, 0};
+    {{0.1, 0.1, 0.1}, {0.7, 0.7, 0.7}, {0, 0, 0}, {0, 0, 0}, 1, {0, 0, 0}, {0, 0, 0}, 1, 0},
+    2 /* no specular */, 0};
 
 void rt__material_release(rt__material_ref *m)
 {
@@ -215,6 +217,7 @@ rt_status rt_object_set_material(rt_object *obj, const rt_material *material)
     if (m == NULL)
         return RT_ERR_OUT_OF_MEMORY;
     m->m = *material;
+    m->spec_floor = rt__specular_floor(material);
     m->refs = 0;
     set_material_tree(obj, m);
     return RT_OK;

@@ -19,6 +19,7 @@ typedef struct rt__affine {
  * (merged at commit).  The default material is one static block. */
 typedef struct rt__material_ref {
     rt_material m;
+    double spec_floor;     /* rt__specular_floor(&m), cached               */
     size_t refs;
 } rt__material_ref;
 

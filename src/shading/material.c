@@ -1,6 +1,7 @@
 /* Materials: defaults, validation and the McReynolds–Blythe table. */
 #include <string.h>
 #include "rt/material.h"
+#include "shading/material.h"
 
 void rt_material_init(rt_material *m)
 {
@@ -125,4 +126,13 @@ size_t rt_material_count(void) { return TABLE_SIZE; }
 const char *rt_material_name(size_t index)
 {
     return index < TABLE_SIZE ? table[index].name : NULL;
+}
+
+double rt__specular_floor(const rt_material *m)
+{
+    if (!(m->specular.r > 0 || m->specular.g > 0 || m->specular.b > 0))
+        return 2;
+    if (!(m->shininess > 0))
+        return 0;
+    return pow(RT_SPECULAR_NEGLIGIBLE, 1.0 / m->shininess);
 }

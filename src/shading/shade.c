@@ -20,6 +20,7 @@ static rt_color shade_local(const rt_scene *s, const rt_ray *ray, const rt_hitin
                             rt_vec3 v, rt__trace *tr)
 {
     const rt_material *mat = rt__object_material(h->object);
+    double spec_floor = h->object->mat->spec_floor;
     rt_color c = rt_color_add(mat->emissive, rt_color_mul(s->ambient, mat->ambient));
     size_t i;
     for (i = 0; i < s->light_count; i++) {
@@ -37,9 +38,11 @@ static rt_color shade_local(const rt_scene *s, const rt_ray *ray, const rt_hitin
         if (rt__scene_shadow(s, &feeler, tr, &light))
             continue;
         term = rt_color_scale(mat->diffuse, lambert);
-        phong = rt_vec3_dot(h->normal, rt_vec3_normalize(rt_vec3_add(sdir, v)));
-        if (phong > 0)
-            term = rt_color_add(term, rt_color_scale(mat->specular, pow(phong, mat->shininess)));
+        if (spec_floor < 1) {
+            phong = rt_vec3_dot(h->normal, rt_vec3_normalize(rt_vec3_add(sdir, v)));
+            if (phong > spec_floor)      /* see RT_SPECULAR_NEGLIGIBLE */
+                term = rt_color_add(term, rt_color_scale(mat->specular, pow(phong, mat->shininess)));
+        }
         c = rt_color_add(c, rt_color_mul(light, term));
     }
     return c;
