@@ -7,7 +7,7 @@
 # on the first failure.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-scripts/deps.sh clang libclang-rt-14-dev valgrind
+scripts/deps.sh clang libclang-rt-14-dev valgrind povray
 jobs=$(nproc)
 run() { echo "== $*" >&2; "$@"; }
 
