@@ -3,6 +3,7 @@
  * array of 32-byte nodes (the left child follows its parent). */
 #ifndef RT_SCENE_BVH_H
 #define RT_SCENE_BVH_H
+#include <float.h>
 #include <stdint.h>
 #include "rt/shapes.h"
 #include "core/alloc.h"
@@ -46,7 +47,10 @@ static inline void rt__bvh_ray_init(rt__bvh_ray *r, rt_vec3 start, rt_vec3 dir)
     r->o[0] = start.x; r->o[1] = start.y; r->o[2] = start.z;
     d[0] = dir.x; d[1] = dir.y; d[2] = dir.z;
     for (a = 0; a < 3; a++) {
-        r->inv[a] = 1.0 / d[a];
+        /* below DBL_MIN the reciprocal would overflow (or divide by zero)
+         * and raise a floating-point flag: such a ray is parallel to the
+         * slab for every practical t, which is what ±∞ says */
+        r->inv[a] = fabs(d[a]) >= DBL_MIN ? 1.0 / d[a] : (signbit(d[a]) ? -INFINITY : INFINITY);
         r->near[a] = r->inv[a] < 0 ? 3 + a : a;
         r->far[a] = r->inv[a] < 0 ? a : 3 + a;
     }

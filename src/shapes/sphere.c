@@ -32,24 +32,22 @@ int rt__sphere_roots(const rt_ray *ray, double *t0_out, double *t1_out)
 {
     const rt_vec3 S = ray->start, c = ray->dir;
     double a = rt_vec3_dot(c, c);
-    double b, disc, q, t0, t1, cc;
-    rt_vec3 w;
+    double b, k, disc, q, t0, t1, cc;
+    rt_vec3 l;
 
     if (!(a > 0) || !isfinite(a))
         return 0;
     b = -rt_vec3_dot(S, c);            /* the textbook's −b            */
-    /* disc = a (1 − |l|²), l the ray's perpendicular offset from the centre;
-     * away from tangency a|l|² = |S × c|² (Lagrange) needs no division */
-    w = rt_vec3_cross(S, c);
-    disc = a - rt_vec3_dot(w, w);
-    if (fabs(disc) < 0.5 * a) {
-        /* near tangency the subtraction would keep only rounding: form l
-         * itself and factor 1 − |l|² as (1 − |l|)(1 + |l|), exact when l is */
-        double k = b / a;              /* time of closest approach     */
-        rt_vec3 l = rt_vec3_add_scaled(S, c, k);
+    k = b / a;                         /* time of closest approach     */
+    l = rt_vec3_add_scaled(S, c, k);   /* perpendicular offset         */
+    disc = 1.0 - rt_vec3_dot(l, l);
+    /* near tangency (|1 − l·l| small) the subtraction would keep only the
+     * rounding of l·l: factor it as (1 − |l|)(1 + |l|), exact when l is */
+    if (fabs(disc) < 0.5) {
         double len_l = rt_vec3_length(l);
-        disc = a * ((1.0 - len_l) * (1.0 + len_l));
+        disc = (1.0 - len_l) * (1.0 + len_l);
     }
+    disc *= a;
     if (!(disc >= 0) || !isfinite(disc))
         return 0;
     cc = rt_vec3_dot(S, S) - 1.0;
