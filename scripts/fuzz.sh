@@ -30,7 +30,8 @@ for t in "${targets[@]}"; do
   # the scene loader resolves #include "name" in the directory it runs in
   [ "$t" = sdl ] && cwd=$root/tests/fuzz/corpus/sdl_include
   echo "== fuzz_$t for ${secs}s (log: $dir/fuzz_$t.log)" >&2
-  (cd "$cwd" && exec "$dir/fuzz_$t" -max_total_time="$secs" -timeout=10 -rss_limit_mb=2048 \
+  # a fixed seed (RT_FUZZ_SEED, default 1) makes a CI run repeatable; 0 = random
+  (cd "$cwd" && exec "$dir/fuzz_$t" -seed="${RT_FUZZ_SEED:-1}" -max_total_time="$secs" -timeout=10 -rss_limit_mb=2048 \
       -print_final_stats=1 -artifact_prefix="$dir/artifacts/$t/" \
       "$dir/corpus/$t" "$root/tests/fuzz/corpus/$t") >"$dir/fuzz_$t.log" 2>&1 &
   pids+=($!)

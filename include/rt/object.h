@@ -59,7 +59,9 @@ RT_API rt_shape_kind rt_object_shape(const rt_object *obj);
  * (NULL, or a last row other than 0 0 0 1), RT_ERR_NOT_FINITE,
  * RT_ERR_SINGULAR_MATRIX, RT_ERR_SCENE_COMMITTED, RT_ERR_OUT_OF_MEMORY. */
 RT_API rt_status rt_object_set_transform(rt_object *obj, const rt_mat4 *ctm);
-/* Copies the CTM / its cached inverse into *out. */
+/* Copies the CTM / its cached inverse into *out.  Every entry equals the one
+ * set (and rt_mat4_inverse's), though for a translation + uniform scale a
+ * zero entry may come back as +0 where −0 was given. */
 RT_API rt_status rt_object_get_transform(const rt_object *obj, rt_mat4 *out);
 RT_API rt_status rt_object_get_inverse_transform(const rt_object *obj, rt_mat4 *out);
 

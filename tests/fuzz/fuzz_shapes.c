@@ -176,6 +176,16 @@ static rt_mat4 next_matrix(reader *r)
     return m;
 }
 
+static int same_matrix(const rt_mat4 *a, const rt_mat4 *b)
+{
+    int i, j;
+    for (i = 0; i < 4; i++)
+        for (j = 0; j < 4; j++)
+            if (!(a->m[i][j] == b->m[i][j]))
+                return 0;
+    return 1;
+}
+
 static void set_transform_checked(rt_object *o, reader *r)
 {
     rt_mat4 m = next_matrix(r), before, after, inv;
@@ -186,7 +196,9 @@ static void set_transform_checked(rt_object *o, reader *r)
     } else {
         CHECK(rt_object_get_inverse_transform(o, &inv) == RT_OK);
         CHECK(rt_mat4_inverse(&m, &after) == RT_OK);
-        CHECK(memcmp(&inv, &after, sizeof inv) == 0);
+        /* equal entry by entry (a translation + uniform scale is stored as
+         * 5 numbers, so a zero may come back with the other sign) */
+        CHECK(same_matrix(&inv, &after));
     }
 }
 
