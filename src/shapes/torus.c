@@ -168,6 +168,25 @@ static double root_guess(double a, double b, const double fa[3],
     return x;
 }
 
+/* One safeguarded Halley step from x, where the function is f with
+ * derivatives f1, f2, inside the bracket [*a, *b] (narrowed here; the
+ * function has sign sa at *a).  *done: the step counts as converged — a
+ * small step that was Halley's own (not a fallback), taken where Halley's
+ * correction term is tame (|f f''| <= f'²; where the function is flat, e.g.
+ * at 4th-order contact, a tiny Halley step says nothing about the distance
+ * to the root).  The one home of that rule, for critical points and roots. */
+static double halley_step(double x, double f, double f1, double f2, int sa,
+                          double *a, double *b, double *fa, double *fb,
+                          int *fell, int *done)
+{
+    double xh, xn;
+    if ((f > 0) == (sa > 0)) { *a = x; *fa = f; } else { *b = x; *fb = f; }
+    xh = x - 2.0 * f * f1 / (2.0 * f1 * f1 - f * f2);
+    xn = fallback_iterate(xh, *a, *b, *fa, *fb, fell);
+    *done = xn == xh && fabs(xn - x) <= TORUS_STEP_STOP && fabs(f * f2) <= f1 * f1;
+    return xn;
+}
+
 /* A root of F'(u) = 4u³ + 2pu + q in [a, b], F' of sign sa at a; fa, fb the
  * values of F' there; crit_a/b: the end is a root of F''.  Halley. */
 static double crit_refine(const torus_line *L, double a, double b, int sa,
@@ -175,28 +194,21 @@ static double crit_refine(const torus_line *L, double a, double b, int sa,
                           int convex)
 {
     double x = first_guess(a, b, fa, fb, 24.0 * a, 24.0 * b, crit_a, crit_b);
-    int fell = 0;
+    int fell = 0, done;
     for (int it = 0; it < TORUS_MAX_ITER; it++) {
         double x2 = x * x;
         double f = (4.0 * x2 + 2.0 * L->p) * x + L->q;
         double f1 = 12.0 * x2 + 2.0 * L->p;
         double f2 = 24.0 * x;
-        double xn, xh, d1, d2, eb, fv = quartic(L, x, &d1, &d2, &eb);
+        double xn, d1, d2, eb, fv = quartic(L, x, &d1, &d2, &eb);
         if (f == 0.0)
             return x;
         /* F surely on the far side of zero from the piece's ends: x already
          * separates the piece's two roots (F is convex or concave on it) */
         if (convex ? fv < -eb : fv > eb)
             return x;
-        if ((f > 0) == (sa > 0)) { a = x; fa = f; } else { b = x; fb = f; }
-        xh = x - 2.0 * f * f1 / (2.0 * f1 * f1 - f * f2);
-        xn = fallback_iterate(xh, a, b, fa, fb, &fell);
-        /* converged: a small step that was Halley's own (not a fallback),
-         * taken where Halley's correction term is tame (|f f''| <= f'²;
-         * where F is flat, e.g. at 4th-order contact, a tiny Halley step
-         * says nothing about the distance to the root) */
-        if (xn == xh && fabs(xn - x) <= TORUS_STEP_STOP &&
-            fabs(f * f2) <= f1 * f1)
+        xn = halley_step(x, f, f1, f2, sa, &a, &b, &fa, &fb, &fell, &done);
+        if (done)
             return xn;
         x = xn;
     }
@@ -257,21 +269,14 @@ static double root_refine(const torus_line *L, double a, double b, int sa,
                           const double Fa[3], const double Fb[3])
 {
     double x = root_guess(a, b, Fa, Fb), fa = Fa[0], fb = Fb[0];
-    int fell = 0;
+    int fell = 0, done;
     for (int it = 0; it < TORUS_MAX_ITER; it++) {
-        double f1, f2, eb, xn, xh;
+        double f1, f2, eb, xn;
         double f = quartic(L, x, &f1, &f2, &eb);
         if (fabs(f) <= eb)      /* in F's rounding noise: G polishes later */
             return x;
-        if ((f > 0) == (sa > 0)) { a = x; fa = f; } else { b = x; fb = f; }
-        xh = x - 2.0 * f * f1 / (2.0 * f1 * f1 - f * f2);
-        xn = fallback_iterate(xh, a, b, fa, fb, &fell);
-        /* converged: a small step that was Halley's own (not a fallback),
-         * taken where Halley's correction term is tame (|f f''| <= f'²;
-         * where F is flat, e.g. at 4th-order contact, a tiny Halley step
-         * says nothing about the distance to the root) */
-        if (xn == xh && fabs(xn - x) <= TORUS_STEP_STOP &&
-            fabs(f * f2) <= f1 * f1)
+        xn = halley_step(x, f, f1, f2, sa, &a, &b, &fa, &fb, &fell, &done);
+        if (done)
             return xn;
         x = xn;
     }
