@@ -27,6 +27,8 @@
 #endif
 
 #include "rt/image.h"
+#include "image/image_internal.h"
+#include "image/srgb_table.h"
 
 #ifndef RT_TEST_TMP_DIR
 #  define RT_TEST_TMP_DIR "."
@@ -147,6 +149,33 @@ static void to_byte_zero_is_zero(void **state)
     assert_int_equal(rt_image_to_byte(0.0f, RT_TRANSFER_SRGB), 0);
     assert_int_equal(rt_image_to_byte(0.0f, RT_TRANSFER_LINEAR), 0);
     assert_int_equal(rt_image_to_byte(-0.0f, RT_TRANSFER_SRGB), 0);
+}
+
+/* The table lookup equals the definition (pow) at both sides of every
+ * threshold and on a stride through all floats of (0, 1). */
+static void to_byte_srgb_matches_definition(void **state)
+{
+    uint32_t u, lo, hi;
+    float one = 1.0f, low = 0x1p-16f;
+    int k;
+    (void)state;
+    for (k = 1; k < 256; k++) {
+        float t = rt__srgb_threshold[k], below = nextafterf(t, 0.0f);
+        assert_int_equal(rt_image_to_byte(t, RT_TRANSFER_SRGB), rt__image_srgb_byte_reference(t));
+        assert_true(rt__image_srgb_byte_reference(t) >= k);
+        assert_int_equal(rt_image_to_byte(below, RT_TRANSFER_SRGB),
+                         rt__image_srgb_byte_reference(below));
+        assert_true(rt__image_srgb_byte_reference(below) < k);
+    }
+    memcpy(&lo, &low, sizeof lo);
+    memcpy(&hi, &one, sizeof hi);
+    for (u = lo; u < hi; u += 61) {
+        float v;
+        memcpy(&v, &u, sizeof v);
+        if (rt_image_to_byte(v, RT_TRANSFER_SRGB) != rt__image_srgb_byte_reference(v))
+            fail_msg("%a: table %d, definition %d", (double)v,
+                     rt_image_to_byte(v, RT_TRANSFER_SRGB), rt__image_srgb_byte_reference(v));
+    }
 }
 
 static void to_byte_one_is_255(void **state)
@@ -935,6 +964,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(to_byte_zero_is_zero),
         cmocka_unit_test(to_byte_one_is_255),
+        cmocka_unit_test(to_byte_srgb_matches_definition),
         cmocka_unit_test(to_byte_clamps_above_one),
         cmocka_unit_test(to_byte_clamps_below_zero),
         cmocka_unit_test(to_byte_nan_is_zero),

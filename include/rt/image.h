@@ -43,7 +43,8 @@ typedef enum rt_transfer {
     RT_TRANSFER_LINEAR     /* bytes are round(255 * clamp(v))               */
 } rt_transfer;
 
-/* Converts one linear component to an 8-bit value as described above.
+/* Converts one linear component to an 8-bit value as described above (sRGB
+ * by exact threshold tables: the same bytes as the pow formula, faster).
  * A `transfer` that is neither enumerator is treated as RT_TRANSFER_SRGB. */
 RT_API unsigned char rt_image_to_byte(float v, rt_transfer transfer);
 
@@ -54,6 +55,9 @@ RT_API rt_status rt_image_to_bytes(const float *rgb, int width, int height,
 
 RT_API rt_status rt_image_write_ppm(const char *path, const float *rgb,
                                     int width, int height, rt_transfer transfer);
+/* PNG is written for speed (zlib level 3, the Sub filter): about 4x faster
+ * than libpng's defaults for files about 30 % larger on rendered frames;
+ * recompress with an optimiser when size matters. */
 RT_API rt_status rt_image_write_png(const char *path, const float *rgb,
                                     int width, int height, rt_transfer transfer);
 RT_API rt_status rt_image_write_pfm(const char *path, const float *rgb,

@@ -4,9 +4,12 @@
  */
 #include <math.h>
 #include <stddef.h>
+#include <stdint.h>
+#include <string.h>
 
 #include "rt/image.h"
 #include "image_internal.h"
+#include "srgb_table.h"
 
 int rt__image_transfer_valid(rt_transfer transfer)
 {
@@ -23,28 +26,48 @@ rt_status rt__image_check_size(const void *p, int width, int height)
     return RT_OK;
 }
 
-/* A value of the rt_transfer type that is neither enumerator is treated as
- * the default, sRGB (rt_image_to_byte has no way to report it). */
-unsigned char rt_image_to_byte(float v, rt_transfer transfer)
+/* The IEC 61966-2-1 encoding of v in (0, 1), rounded to the nearest of 255
+ * levels: the definition the tables of srgb_table.h reproduce exactly. */
+unsigned char rt__image_srgb_byte_reference(float v)
 {
     double d;
-
-    /* !(v > 0) also catches NaN. */
     if (!(v > 0.0f))
         return 0;
     if (v >= 1.0f)
         return 255;
     d = (double)v;
-    if (transfer != RT_TRANSFER_LINEAR) {
-        /* IEC 61966-2-1 encoding. */
-        d = d <= 0.0031308 ? 12.92 * d : 1.055 * pow(d, 1.0 / 2.4) - 0.055;
-    }
+    d = d <= 0.0031308 ? 12.92 * d : 1.055 * pow(d, 1.0 / 2.4) - 0.055;
     d = floor(255.0 * d + 0.5);
     if (d <= 0.0)
         return 0;
     if (d >= 255.0)
         return 255;
     return (unsigned char)d;
+}
+
+/* A value of the rt_transfer type that is neither enumerator is treated as
+ * the default, sRGB (rt_image_to_byte has no way to report it). */
+unsigned char rt_image_to_byte(float v, rt_transfer transfer)
+{
+    /* !(v > 0) also catches NaN. */
+    if (!(v > 0.0f))
+        return 0;
+    if (v >= 1.0f)
+        return 255;
+    if (transfer != RT_TRANSFER_LINEAR) {
+        /* pow per sample was most of an image write: the byte is the count
+         * of thresholds at or below v, started from v's bucket */
+        uint32_t u;
+        unsigned b;
+        memcpy(&u, &v, sizeof u);
+        if (u < RT_SRGB_BUCKET_FIRST)
+            return 0;                   /* below the first threshold */
+        b = rt__srgb_bucket[(u - RT_SRGB_BUCKET_FIRST) >> RT_SRGB_BUCKET_SHIFT];
+        while (v >= rt__srgb_threshold[b + 1])
+            b++;
+        return (unsigned char)b;
+    }
+    return (unsigned char)floor(255.0 * (double)v + 0.5);
 }
 
 rt_status rt_image_to_bytes(const float *rgb, int width, int height,

@@ -21,6 +21,10 @@
 #  define RT_HAVE_PNG 0
 #endif
 
+/* The sRGB byte of v by its definition (pow per call): what the tables in
+ * srgb_table.h reproduce; kept for the tests that prove it. */
+RT_IMAGE_INTERNAL unsigned char rt__image_srgb_byte_reference(float v);
+
 /* 1 if `transfer` is one of the rt_transfer enumerators. */
 RT_IMAGE_INTERNAL int rt__image_transfer_valid(rt_transfer transfer);
 
