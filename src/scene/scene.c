@@ -491,6 +491,23 @@ static int shadow_test(const rt_scene *s, const rt_object *o, const rt_ray *ray,
             if (is_black(*keep))
                 return 1;
         }
+    } else if (o->kind == RT_SHAPE_SPHERE) {
+        /* the times are all a feeler needs: no hit records */
+        rt_ray g = rt__object_generic_ray(o, ray);
+        double t[2];
+        int k;
+        tr->stats.shape_tests[RT_SHAPE_SPHERE]++;
+        if (!rt__sphere_roots(&g, &t[0], &t[1]))
+            return 0;
+        for (k = 0; k < 2; k++) {
+            if (!(t[k] > 0 && t[k] < 1))
+                continue;
+            if (!s->has_transparency)
+                return 1;
+            *keep = rt_color_mul(*keep, crossing(o));
+            if (is_black(*keep))
+                return 1;
+        }
     } else {
         rt_hitinfo hits[RT_MAX_SHAPE_HITS];
         rt_ray g = rt__object_generic_ray(o, ray);
