@@ -161,8 +161,8 @@ static void scene_commit_shares_equal_materials(void **state)
     assert_int_equal(rt_object_get_material(b, &got), RT_OK);
     assert_true(got.diffuse.g == 0.2 && got.shininess == 1);
     /* an object is sized to its shape: no matrices for a similarity CTM */
-    assert_null(a->affine);
-    assert_true(sizeof(rt_object) <= 72);
+    assert_false(a->general);
+    assert_true(sizeof(rt_object) <= 64);
     rt_scene_destroy(s);
 }
 

@@ -124,6 +124,22 @@ void rt__free(void *p)
     LIVE_ADD(-1);
 }
 
+void *rt__malloc_sized(size_t size)
+{
+    void *p = alloc_fn(alloc_user, NULL, 0, size ? size : 1);
+    if (p != NULL)
+        LIVE_ADD(1);
+    return p;
+}
+
+void rt__free_sized(void *p, size_t size)
+{
+    if (p == NULL)
+        return;
+    (void)alloc_fn(alloc_user, p, size ? size : 1, 0);
+    LIVE_ADD(-1);
+}
+
 void *rt_malloc(size_t size) { return rt__malloc(size); }
 void *rt_calloc(size_t count, size_t size) { return rt__calloc(count, size); }
 void *rt_realloc(void *p, size_t size) { return rt__realloc_array(p, size, 1); }

@@ -39,10 +39,10 @@ rt_status rt_object_create_csg(rt_csg_op op, rt_object *a, rt_object *b, rt_obje
         return RT_ERR_INVALID_ARGUMENT;
     if (a->owned || b->owned)
         return RT_ERR_ALREADY_OWNED;
-    o = rt__malloc(sizeof *o);
+    o = rt__malloc_sized(sizeof *o);   /* freed by rt__object_free */
     csg = rt__malloc(sizeof *csg);
     if (o == NULL || csg == NULL) {
-        rt__free(o);
+        rt__free_sized(o, sizeof *o);
         rt__free(csg);
         return RT_ERR_OUT_OF_MEMORY;
     }

@@ -21,7 +21,7 @@ void rt__object_init(rt_object *o, rt_shape_kind kind)
     memset(o, 0, sizeof *o);
     o->kind = (unsigned char)kind;
     o->casts_shadow = 1;
-    o->s = o->inv_s = 1;
+    o->x.sim.s = o->x.sim.inv_s = 1;
     o->mat = &rt__default_material;
     o->world_cond = 1;
 }
@@ -32,7 +32,7 @@ static rt_status object_new(rt_shape_kind kind, double param, unsigned flags,
     rt_object *o;
     if (out == NULL)
         return RT_ERR_INVALID_ARGUMENT;
-    o = rt__malloc(sizeof *o);
+    o = rt__malloc_sized(sizeof *o);
     if (o == NULL)
         return RT_ERR_OUT_OF_MEMORY;
     rt__object_init(o, kind);
@@ -73,8 +73,8 @@ void rt__object_free(rt_object *o)
         rt__free(o->u.csg);
     }
     rt__material_release(o->mat);
-    rt__free(o->affine);
-    rt__free(o);
+    rt__free(rt__object_affine(o));
+    rt__free_sized(o, sizeof *o);
 }
 
 void rt_object_destroy(rt_object *obj)
@@ -114,7 +114,7 @@ static int is_similarity(const rt_mat4 *m)
 
 double rt__object_condition(const rt_object *o)
 {
-    return o->affine == NULL ? 1.0 : condition_of(&o->affine->ctm, &o->affine->inv);
+    return o->general ? condition_of(&o->x.affine->ctm, &o->x.affine->inv) : 1.0;
 }
 
 rt_status rt_object_set_transform(rt_object *obj, const rt_mat4 *ctm)
@@ -129,21 +129,24 @@ rt_status rt_object_set_transform(rt_object *obj, const rt_mat4 *ctm)
     if (st != RT_OK)
         return st;
     if (is_similarity(ctm)) {
-        rt__free(obj->affine);
-        obj->affine = NULL;
-        obj->t[0] = ctm->m[0][3];
-        obj->t[1] = ctm->m[1][3];
-        obj->t[2] = ctm->m[2][3];
-        obj->s = ctm->m[0][0];
-        obj->inv_s = inv.m[0][0];
+        rt__free(rt__object_affine(obj));
+        obj->general = 0;
+        obj->x.sim.t[0] = ctm->m[0][3];
+        obj->x.sim.t[1] = ctm->m[1][3];
+        obj->x.sim.t[2] = ctm->m[2][3];
+        obj->x.sim.s = ctm->m[0][0];
+        obj->x.sim.inv_s = inv.m[0][0];
     } else {
-        if (obj->affine == NULL) {
-            obj->affine = rt__malloc(sizeof *obj->affine);
-            if (obj->affine == NULL)
+        if (!obj->general) {
+            /* (the similarity stays as it was if this fails) */
+            rt__affine *a = rt__malloc(sizeof *a);
+            if (a == NULL)
                 return RT_ERR_OUT_OF_MEMORY;
+            obj->x.affine = a;
+            obj->general = 1;
         }
-        obj->affine->ctm = *ctm;
-        obj->affine->inv = inv;
+        obj->x.affine->ctm = *ctm;
+        obj->x.affine->inv = inv;
     }
     return RT_OK;
 }
@@ -162,7 +165,7 @@ static rt_mat4 similarity_matrix(const double t[3], double s)
 
 static rt_mat4 ctm_of(const rt_object *o)
 {
-    return o->affine ? o->affine->ctm : similarity_matrix(o->t, o->s);
+    return o->general ? o->x.affine->ctm : similarity_matrix(o->x.sim.t, o->x.sim.s);
 }
 
 rt_status rt_object_get_transform(const rt_object *obj, rt_mat4 *out)
@@ -177,14 +180,14 @@ rt_status rt_object_get_inverse_transform(const rt_object *obj, rt_mat4 *out)
 {
     if (obj == NULL || out == NULL)
         return RT_ERR_INVALID_ARGUMENT;
-    if (obj->affine) {
-        *out = obj->affine->inv;
+    if (obj->general) {
+        *out = obj->x.affine->inv;
     } else {
-        double t[3];
-        t[0] = -obj->t[0] * obj->inv_s;
-        t[1] = -obj->t[1] * obj->inv_s;
-        t[2] = -obj->t[2] * obj->inv_s;
-        *out = similarity_matrix(t, obj->inv_s);
+        double t[3], k = obj->x.sim.inv_s;
+        t[0] = -obj->x.sim.t[0] * k;
+        t[1] = -obj->x.sim.t[1] * k;
+        t[2] = -obj->x.sim.t[2] * k;
+        *out = similarity_matrix(t, k);
     }
     return RT_OK;
 }

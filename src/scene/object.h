@@ -33,26 +33,36 @@ typedef struct rt__csg {
     rt__bvh_node box_a, box_b;
 } rt__csg;
 
-/* Sized to what the object uses: 72 bytes on LP64, plus the affine block
- * for a general CTM (256 bytes) and a material block when not shared. */
+/* Sized to what the object uses: 64 bytes on LP64 (a similarity CTM is
+ * stored as 5 numbers; a general CTM in a separate 256-byte block whose
+ * pointer takes the same place), plus a material block when not shared. */
 struct rt_object {
     unsigned int kind : 8;      /* rt_shape_kind                            */
     unsigned int flags : 8;     /* tapered cylinder: RT_CYL_OPEN_*          */
     unsigned int owned : 1;     /* belongs to a scene or a boolean object   */
     unsigned int frozen : 1;    /* its scene is committed, or an operand    */
     unsigned int casts_shadow : 1; /* blocks shadow feelers (default 1)     */
+    unsigned int general : 1;   /* the CTM is not a similarity: x.affine    */
     float world_cond;      /* ‖A‖∞‖A⁻¹‖∞ multiplied down the CSG chain to the
                               world (A: the CTM's 3×3 part), set at commit;
                               only sizes the secondary-ray offset, so single
                               precision is plenty                          */
-    double t[3], s, inv_s; /* CTM = translate(t) · scale(s) when affine is NULL */
-    rt__affine *affine;    /* NULL for a similarity                          */
+    union {
+        struct { double t[3], s, inv_s; } sim; /* CTM = translate(t) · scale(s) */
+        rt__affine *affine;                    /* when `general`               */
+    } x;
     rt__material_ref *mat; /* never NULL                                     */
     union {
         double param;      /* taper s, or torus minor radius r              */
         rt__csg *csg;      /* RT_SHAPE_BOOLEAN                               */
     } u;
 };
+
+/* The general CTM block, or NULL for a similarity. */
+static inline rt__affine *rt__object_affine(const rt_object *o)
+{
+    return o->general ? o->x.affine : NULL;
+}
 
 RT_INTERNAL extern rt__material_ref rt__default_material;
 
@@ -64,23 +74,23 @@ static inline const rt_material *rt__object_material(const rt_object *o)
 /* The world ray in the object's generic coordinates (same t). */
 static inline rt_ray rt__object_generic_ray(const rt_object *o, const rt_ray *world)
 {
-    if (o->affine == NULL) {
+    if (!o->general) {
         /* fewer operations, and one rounding less than the matrix form */
-        double k = o->inv_s;
-        return rt_ray_make(rt_vec3_make((world->start.x - o->t[0]) * k,
-                                        (world->start.y - o->t[1]) * k,
-                                        (world->start.z - o->t[2]) * k),
+        double k = o->x.sim.inv_s;
+        return rt_ray_make(rt_vec3_make((world->start.x - o->x.sim.t[0]) * k,
+                                        (world->start.y - o->x.sim.t[1]) * k,
+                                        (world->start.z - o->x.sim.t[2]) * k),
                            rt_vec3_scale(world->dir, k));
     }
-    return rt_ray_make(rt_mat4_transform_point(&o->affine->inv, world->start),
-                       rt_mat4_transform_dir(&o->affine->inv, world->dir));
+    return rt_ray_make(rt_mat4_transform_point(&o->x.affine->inv, world->start),
+                       rt_mat4_transform_dir(&o->x.affine->inv, world->dir));
 }
 
 /* A normal of o's generic space in o's parent space, M⁻ᵀ n (not normalised;
  * a similarity only scales it, which the final normalisation undoes). */
 static inline rt_vec3 rt__object_normal_out(const rt_object *o, rt_vec3 n)
 {
-    return o->affine == NULL ? n : rt_mat4_transform_transposed(&o->affine->inv, n);
+    return o->general ? rt_mat4_transform_transposed(&o->x.affine->inv, n) : n;
 }
 
 /* Bounds of the solid (the plane's half-space, not its surface) in o's

@@ -33,8 +33,6 @@ void rt_scene_destroy(rt_scene *scene)
     rt__free(scene->objects);
     rt__free(scene->lights);
     rt__bvh_release(&scene->bvh);
-    rt__free((void *)scene->bvh_objects);
-    rt__free((void *)scene->loose);
     rt__free(scene);
 }
 
@@ -167,64 +165,62 @@ static int is_bounded(const rt_box *b)
     return 1;
 }
 
-/* Splits the objects into the BVH's and the loose ones; on failure the
- * scene is as before. */
+/* Splits the objects into the BVH's and the loose ones and reorders the
+ * scene's one object array to match: BVH leaf order first, then the loose
+ * objects in the order they were added (both queries walk it in that
+ * order, and no second array is kept).  On failure the scene is as before. */
 static rt_status build_acceleration(rt_scene *s)
 {
     size_t n = s->object_count, i, nb = 0, nl = 0;
     rt_box *boxes = rt__realloc_array(NULL, n ? n : 1, sizeof *boxes);
-    const rt_object **bounded = rt__realloc_array(NULL, n ? n : 1, sizeof *bounded);
-    const rt_object **loose = rt__realloc_array(NULL, n ? n : 1, sizeof *loose);
-    const rt_object **ordered = NULL;
+    rt_object **bounded = rt__realloc_array(NULL, n ? n : 1, sizeof *bounded);
+    rt_object **ordered = rt__realloc_array(NULL, n ? n : 1, sizeof *ordered);
+    unsigned char *in_bvh = rt__realloc_array(NULL, n ? n : 1, 1);
     rt__bvh bvh;
     rt_status st = RT_OK;
     memset(&bvh, 0, sizeof bvh);
-    if (boxes == NULL || bounded == NULL || loose == NULL) {
+    if (boxes == NULL || bounded == NULL || ordered == NULL || in_bvh == NULL) {
         st = RT_ERR_OUT_OF_MEMORY;
         goto done;
     }
     for (i = 0; i < n; i++) {
         rt_box b = rt__object_parent_bounds(s->objects[i]);
-        if (is_bounded(&b)) {
+        in_bvh[i] = (unsigned char)is_bounded(&b);
+        if (in_bvh[i]) {
             boxes[nb] = b;
             bounded[nb++] = s->objects[i];
-        } else {
-            loose[nl++] = s->objects[i];
         }
     }
     if (nb < RT_BVH_MIN_OBJECTS) {
-        /* the plain loop, in the order the objects were added */
-        for (i = 0, nl = 0; i < n; i++)
-            loose[nl++] = s->objects[i];
-        nb = 0;
+        nb = 0;                 /* the plain loop over every object */
     } else {
         st = rt__bvh_build(&bvh, boxes, nb);
-        if (st == RT_OK) {
-            ordered = rt__realloc_array(NULL, nb, sizeof *ordered);
-            if (ordered == NULL)
-                st = RT_ERR_OUT_OF_MEMORY;
-        }
         if (st != RT_OK)
             goto done;
         for (i = 0; i < nb; i++)
             ordered[i] = bounded[bvh.items[i]];
-        /* the leaves index `ordered` directly from here on */
+        /* the leaves index the object array directly from here on */
         rt__free(bvh.items);
         bvh.items = NULL;
     }
+    for (i = 0, nl = nb; i < n; i++)
+        if (nb == 0 || !in_bvh[i])
+            ordered[nl++] = s->objects[i];
+    rt__free(s->objects);
+    s->objects = ordered;
+    s->object_capacity = n ? n : 1;
     s->bvh = bvh;
-    s->bvh_objects = ordered;
-    s->loose = loose;
-    s->loose_count = nl;
-    loose = NULL;
+    s->bvh_objects = (const rt_object **)ordered;
+    s->loose = (const rt_object **)ordered + nb;
+    s->loose_count = n - nb;
     ordered = NULL;
     memset(&bvh, 0, sizeof bvh);
 done:
     rt__bvh_release(&bvh);
     rt__free(boxes);
     rt__free((void *)bounded);
-    rt__free((void *)loose);
     rt__free((void *)ordered);
+    rt__free(in_bvh);
     return st;
 }
 

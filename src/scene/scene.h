@@ -13,7 +13,7 @@
 #define RT_BVH_MIN_OBJECTS 1
 
 struct rt_scene {
-    rt_object **objects;
+    rt_object **objects;   /* owned; reordered at commit (see bvh_objects)  */
     size_t object_count, object_capacity;
     rt_light *lights;
     size_t light_count, light_capacity;
@@ -23,9 +23,11 @@ struct rt_scene {
     double min_weight;
     /* built at commit */
     rt__bvh bvh;                /* over bvh_objects, when used                */
-    const rt_object **bvh_objects; /* bounded objects in BVH leaf order       */
-    const rt_object **loose;    /* tested one by one: unbounded objects, or all
-                                   of them when the BVH does not pay          */
+    const rt_object **bvh_objects; /* = objects: the bounded ones first, in
+                                      BVH leaf order                      */
+    const rt_object **loose;    /* = objects + (BVH count): tested one by one,
+                                   unbounded objects (or all of them when
+                                   no BVH is built), in the order added   */
     size_t loose_count;
     int has_transparency;  /* some material lets shadow feelers through     */
     int committed;
