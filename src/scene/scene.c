@@ -348,12 +348,8 @@ rt_status rt_scene_commit(rt_scene *scene)
 size_t rt_scene_object_count(const rt_scene *scene) { return scene ? scene->object_count : 0; }
 size_t rt_scene_light_count(const rt_scene *scene) { return scene ? scene->light_count : 0; }
 
-/* The running closest hit of a query. */
-typedef struct closest {
-    rt_hitinfo hit;          /* hit.t = +inf while nothing is hit            */
-    const rt_object *object;
-    int is_boolean;
-} closest;
+/* The running closest hit of a query (hit.t = +inf while nothing is hit). */
+typedef rt__closest closest;
 
 static void closest_test(const rt_object *o, const rt_ray *ray, rt__trace *tr, closest *c)
 {
@@ -395,7 +391,8 @@ static void closest_test(const rt_object *o, const rt_ray *ray, rt__trace *tr, c
 }
 
 
-int rt__scene_closest(const rt_scene *s, const rt_ray *ray, rt_hitinfo *hit, rt__trace *tr)
+int rt__scene_closest_deferred(const rt_scene *s, const rt_ray *ray, rt__closest *out,
+                               rt__trace *tr)
 {
     closest c;
     size_t i;
@@ -450,14 +447,28 @@ int rt__scene_closest(const rt_scene *s, const rt_ray *ray, rt_hitinfo *hit, rt_
     }
     if (c.object == NULL)
         return 0;
-    if (c.is_boolean) {
+    *out = c;
+    return 1;
+}
+
+void rt__closest_finish(const rt_ray *ray, rt__closest *c, rt_hitinfo *hit)
+{
+    if (c->is_boolean) {
         /* collect gave a world normal and the leaf object already */
-        c.hit.point = rt_ray_at(ray, c.hit.t);
-        c.hit.normal = rt_vec3_normalize(c.hit.normal);
+        c->hit.point = rt_ray_at(ray, c->hit.t);
+        c->hit.normal = rt_vec3_normalize(c->hit.normal);
     } else {
-        rt__hit_to_world(c.object, ray, &c.hit);
+        rt__hit_to_world(c->object, ray, &c->hit);
     }
-    *hit = c.hit;
+    *hit = c->hit;
+}
+
+int rt__scene_closest(const rt_scene *s, const rt_ray *ray, rt_hitinfo *hit, rt__trace *tr)
+{
+    rt__closest c;
+    if (!rt__scene_closest_deferred(s, ray, &c, tr))
+        return 0;
+    rt__closest_finish(ray, &c, hit);
     return 1;
 }
 

@@ -33,6 +33,23 @@ struct rt_scene {
     int committed;
 };
 
+/* A closest hit before its world geometry is made: t, is_entering and
+ * surface are final; `object` is the object hit (for a boolean object the
+ * leaf is hit.object and hit.normal is already in world space, otherwise
+ * hit.normal is the generic one); hit.point is not set. */
+typedef struct rt__closest {
+    rt_hitinfo hit;
+    const rt_object *object;
+    int is_boolean;
+} rt__closest;
+
+/* rt__scene_closest in two steps, so a shader that needs no geometry (an
+ * emissive, opaque hit in a scene without lights) never pays for it. */
+RT_INTERNAL int rt__scene_closest_deferred(const rt_scene *s, const rt_ray *ray,
+                                           rt__closest *out, rt__trace *tr);
+/* The world hit point and unit normal of a deferred hit, into *hit. */
+RT_INTERNAL void rt__closest_finish(const rt_ray *ray, rt__closest *c, rt_hitinfo *hit);
+
 /* Closest hit at t > 0 as a world hit; returns 1 if found.  No argument
  * checks: the public wrappers and the renderer have done them.  An
  * allocation failure (deep boolean objects) is recorded in tr->status. */

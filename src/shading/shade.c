@@ -14,6 +14,17 @@ static double max_channel(rt_color c)
     return m > c.b ? m : c.b;
 }
 
+/* What a surface shows with no light on it: emission and ambient. */
+static rt_color unlit(const rt_scene *s, const rt_material *mat)
+{
+    return rt_color_add(mat->emissive, rt_color_mul(s->ambient, mat->ambient));
+}
+
+static int opaque_matte(const rt_material *mat)
+{
+    return max_channel(mat->reflectivity) <= 0 && max_channel(mat->transparency) <= 0;
+}
+
 /* The local illumination at world hit `h` (normal already facing the viewer
  * v) seen along `ray`. */
 static rt_color shade_local(const rt_scene *s, const rt_ray *ray, const rt_hitinfo *h,
@@ -21,7 +32,7 @@ static rt_color shade_local(const rt_scene *s, const rt_ray *ray, const rt_hitin
 {
     const rt_material *mat = rt__object_material(h->object);
     double spec_floor = h->object->mat->spec_floor;
-    rt_color c = rt_color_add(mat->emissive, rt_color_mul(s->ambient, mat->ambient));
+    rt_color c = unlit(s, mat);
     size_t i;
     for (i = 0; i < s->light_count; i++) {
         const rt_light *L = &s->lights[i];
@@ -50,15 +61,20 @@ static rt_color shade_local(const rt_scene *s, const rt_ray *ray, const rt_hitin
 
 rt_color rt__trace_ray(const rt_scene *s, const rt_ray *ray, const rt__path *path, rt__trace *tr)
 {
+    rt__closest found;
     rt_hitinfo h;
     const rt_material *mat;
     rt_vec3 d, v;
     rt_color c, kr, kt;
     int entering;
 
-    if (!rt__scene_closest(s, ray, &h, tr))
+    if (!rt__scene_closest_deferred(s, ray, &found, tr))
         return s->background;
-    mat = rt__object_material(h.object);
+    mat = rt__object_material(found.is_boolean ? found.hit.object : found.object);
+    /* no light and no secondary ray: the hit's geometry is never used */
+    if (s->light_count == 0 && opaque_matte(mat))
+        return unlit(s, mat);
+    rt__closest_finish(ray, &found, &h);
     d = rt_vec3_normalize(ray->dir);
     v = rt_vec3_neg(d);
     entering = h.is_entering;
@@ -70,10 +86,10 @@ rt_color rt__trace_ray(const rt_scene *s, const rt_ray *ray, const rt__path *pat
 
     if (path->depth >= s->max_depth)
         return c;
+    if (opaque_matte(mat))
+        return c;               /* no secondary rays at all */
     kr = mat->reflectivity;
     kt = mat->transparency;
-    if (max_channel(kr) <= 0 && max_channel(kt) <= 0)
-        return c;               /* opaque, matte: no secondary rays at all */
 
     {
         rt__path next = *path;
