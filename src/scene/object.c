@@ -296,7 +296,7 @@ static rt_box local_bounds(const rt_object *o, int solid)
 static rt_box parent_bounds(const rt_object *o, int solid)
 {
     rt_box g = local_bounds(o, solid), w;
-    rt_mat4 ctm = ctm_of(o);
+    rt_mat4 ctm;
     double c[3], e[3], lo[3], hi[3];
     int i, j;
     lo[0] = g.lo.x; lo[1] = g.lo.y; lo[2] = g.lo.z;
@@ -305,6 +305,20 @@ static rt_box parent_bounds(const rt_object *o, int solid)
         if (isinf(lo[i]) || isinf(hi[i])) { c[i] = 0; e[i] = INFINITY; }
         else { c[i] = 0.5 * (lo[i] + hi[i]); e[i] = 0.5 * (hi[i] - lo[i]); }
     }
+    if (!o->general) {
+        /* the matrix loop below does exactly this for a diagonal matrix
+         * (s is never 0: a singular CTM is refused), without making it */
+        double sc = o->x.sim.s;
+        for (i = 0; i < 3; i++) {
+            double ci = o->x.sim.t[i] + sc * c[i], ei = fabs(sc) * e[i];
+            if (isinf(ei)) { lo[i] = -INFINITY; hi[i] = INFINITY; }
+            else { lo[i] = ci - ei; hi[i] = ci + ei; }
+        }
+        w.lo = rt_vec3_make(lo[0], lo[1], lo[2]);
+        w.hi = rt_vec3_make(hi[0], hi[1], hi[2]);
+        return w;
+    }
+    ctm = o->x.affine->ctm;
     for (i = 0; i < 3; i++) {
         double ci = ctm.m[i][3], ei = 0;
         for (j = 0; j < 3; j++) {
