@@ -53,6 +53,7 @@
 #endif
 #include "rt/rt.h"
 #include "rt/image.h"
+#include "spheres_layout.h"
 
 #define MAX_RUNS 64
 #define MAX_THREAD_CONFIGS 8
@@ -62,46 +63,6 @@
 static const double PALETTE[8][3] = {
     {0.90, 0.20, 0.20}, {0.20, 0.80, 0.20}, {0.20, 0.40, 0.90}, {0.90, 0.80, 0.20},
     {0.80, 0.30, 0.80}, {0.20, 0.80, 0.80}, {0.95, 0.55, 0.15}, {0.75, 0.75, 0.75}};
-
-/* Centres as gen_spheres.py draws them (printed there with %.6f: rounded the
- * same way here so both renderers see bit-identical geometry). */
-/* The double that "%.6f" printing and strtod give back, without printing:
- * k / 1e6 with k the nearest integer (correctly rounded division gives the
- * double nearest the decimal, as strtod does); values within 1e-6 of a
- * rounding tie take the slow exact path. */
-static double round6(double v, char *buf, size_t size)
-{
-    double x = v * 1e6, k = floor(x), f = x - k;
-    if (fabs(f - 0.5) < 1e-6) {
-        snprintf(buf, size, "%.6f", v);
-        return strtod(buf, NULL);
-    }
-    if (f > 0.5)
-        k += 1;
-    return k / 1e6;
-}
-
-static double *make_centres(long n, double *radius)
-{
-    unsigned long long s = 0x853C49E6748FEA9BULL;
-    double *c = malloc((size_t)n * 3 * sizeof *c);
-    long i;
-    int k;
-    char buf[64];
-    if (c == NULL)
-        return NULL;
-    for (i = 0; i < n; i++)
-        for (k = 0; k < 3; k++) {
-            double u;
-            s = s * 6364136223846793005ULL + 1442695040888963407ULL;
-            u = (double)(s >> 11) * (1.0 / 9007199254740992.0);
-            c[3 * i + k] = round6(2.0 * u - 1.0, buf, sizeof buf);
-        }
-    /* "#declare R = %.9g" of 0.35 * 2 / n^(1/3) */
-    snprintf(buf, sizeof buf, "%.9g", 0.35 * 2.0 / pow((double)n, 1.0 / 3.0));
-    *radius = strtod(buf, NULL);
-    return c;
-}
 
 /* POV-Ray's camera { location L look_at A right x*W/H angle 45 }: the
  * left-handed frame set directly (see rt/camera.h and the scenes README). */
