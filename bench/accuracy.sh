@@ -22,7 +22,7 @@ cmake -S . -B "$bdir" -DCMAKE_BUILD_TYPE=Release -DRT_BUILD_TESTS=OFF \
 cmake --build "$bdir" -j2 >/dev/null
 
 $cc -std=c99 $cflags -Wall -Wextra -Wpedantic -DRT_STATIC_DEFINE \
-    -Iinclude -I"$bdir/include" -Isrc \
+    -Iinclude -I"$bdir/include" -Isrc -Itests \
     bench/accuracy/accuracy.c bench/accuracy/methods.c bench/accuracy/plot.c \
     "$bdir/librtrace_image.a" "$bdir/librtrace.a" -lpng -lm -lpthread \
     -o "$bdir/accuracy"

@@ -33,6 +33,7 @@
 #include <time.h>
 #include "test_util.h"
 #include "rt/shapes.h"
+#include "oracle_match.h"
 
 #ifndef RT_TEST_DATA_DIR
 #define RT_TEST_DATA_DIR "tests/data"
@@ -66,23 +67,8 @@ static const shape_desc shapes[] = {
 };
 #define NSHAPES (int)(sizeof shapes / sizeof shapes[0])
 
-#define MAXROOTS 8
-typedef struct {
-    char kind;          /* 'C' crossing, 'T' touch, 'B' boundary */
-    int entering;
-    unsigned mask;
-    double hi, ulpfrac, drel;
-} root_t;
-
-typedef struct {
-    char fam[32];
-    int k;
-    double param;
-    unsigned flags;
-    rt_ray ray;
-    int n;
-    root_t r[MAXROOTS];
-} case_t;
+typedef oracle_root root_t;
+typedef oracle_case case_t;
 
 typedef struct {
     char name[32];
@@ -110,59 +96,6 @@ static int call_hit(const shape_desc *sd, const case_t *c, rt_hitinfo *h)
     }
 }
 
-static double ulp_of(double x)
-{
-    int e;
-    frexp(x, &e);
-    return ldexp(1.0, e - 53);
-}
-
-/* signed error of t against the exact root, in ulps of the root */
-static double err_ulps(double t, const root_t *r)
-{
-    return (t - r->hi) / ulp_of(r->hi) - r->ulpfrac;
-}
-
-static double tolerance(const root_t *r)
-{
-    double rel = 1e3 * r->drel;
-    if (rel < 1e-9) rel = 1e-9;
-    return rel * r->hi;
-}
-
-static int parse_case(const char *line, case_t *c)
-{
-    char *e;
-    const char *p = line;
-    int n, i;
-    double v[6];
-    if (sscanf(p, "%31s %d%n", c->fam, &c->k, &n) != 2) return 0;
-    p += n;
-    c->param = strtod(p, &e); p = e;
-    c->flags = (unsigned)strtoul(p, &e, 10); p = e;
-    for (i = 0; i < 6; i++) { v[i] = strtod(p, &e); if (e == p) return 0; p = e; }
-    c->ray.start = rt_vec3_make(v[0], v[1], v[2]);
-    c->ray.dir = rt_vec3_make(v[3], v[4], v[5]);
-    c->n = (int)strtol(p, &e, 10); if (e == p) return 0; p = e;
-    if (c->n < 0 || c->n > MAXROOTS) return 0;
-    for (i = 0; i < c->n; i++) {
-        root_t *r = &c->r[i];
-        char kind[4];
-        while (*p == ' ') p++;
-        if (sscanf(p, "%3s%n", kind, &n) != 1) return 0;
-        p += n;
-        r->kind = kind[0];
-        r->entering = (int)strtol(p, &e, 10); p = e;
-        r->mask = (unsigned)strtoul(p, &e, 10); p = e;
-        r->hi = strtod(p, &e); if (e == p) return 0; p = e;
-        r->ulpfrac = strtod(p, &e); p = e;
-        r->drel = strtod(p, &e); p = e;
-        (void)strtol(p, &e, 10); p = e;            /* multiplicity: info only */
-        (void)strtod(p, &e); if (e == p) return 0; p = e;   /* decimal root */
-    }
-    return 1;
-}
-
 static void add_rel(fam_stats *f, double v)
 {
     if (f->nrel == f->caprel) {
@@ -174,88 +107,27 @@ static void add_rel(fam_stats *f, double v)
     f->rel[f->nrel++] = v;
 }
 
-/* match the reported hits to the exact roots: an order-preserving matching
- * that maximises the number of matches (then minimises the error); a
- * crossing root takes one hit, a touch or boundary root up to two */
-static void evaluate(const case_t *c, const rt_hitinfo *h0, int nh, fam_stats *f)
+/* the case's hits matched to its exact roots (oracle_match.h), into f */
+static void evaluate(const case_t *c, const rt_hitinfo *h, int nh, fam_stats *f)
 {
-    int slot_root[2 * MAXROOTS], ns = 0, i, j;
-    double t[RT_MAX_SHAPE_HITS];
-    rt_hitinfo h[RT_MAX_SHAPE_HITS];
-    int best[RT_MAX_SHAPE_HITS + 1][2 * MAXROOTS + 1];
-    double cost[RT_MAX_SHAPE_HITS + 1][2 * MAXROOTS + 1];
-    int choice[RT_MAX_SHAPE_HITS + 1][2 * MAXROOTS + 1];
-    int match_of_hit[RT_MAX_SHAPE_HITS];
-    int root_hits[MAXROOTS];
-
-    for (i = 0; i < c->n; i++) {
-        slot_root[ns++] = i;
-        if (c->r[i].kind != 'C') slot_root[ns++] = i;
-        if (c->r[i].kind == 'C') f->crossings++; else f->touches++;
-    }
-    for (i = 0; i < nh; i++) {
-        h[i] = h0[i];
-        if (!(h[i].t > 0) || !isfinite(h[i].t) || (i > 0 && h[i].t < h[i - 1].t)) f->order++;
-    }
-    /* keep the matching meaningful even if the order is wrong */
-    for (i = 1; i < nh; i++)
-        for (j = i; j > 0 && h[j].t < h[j - 1].t; j--) { rt_hitinfo x = h[j]; h[j] = h[j - 1]; h[j - 1] = x; }
-    for (i = 0; i < nh; i++) t[i] = h[i].t;
-
-    /* best[i][j]: most matches of the first i hits with the first j slots,
-     * cost: sum of |error|/tolerance; choice: 1 hit unmatched, 2 slot
-     * unused, 3 matched */
-    for (i = 0; i <= nh; i++)
-        for (j = 0; j <= ns; j++) {
-            best[i][j] = 0; cost[i][j] = 0; choice[i][j] = 0;
-            if (i > 0) { best[i][j] = best[i - 1][j]; cost[i][j] = cost[i - 1][j]; choice[i][j] = 1; }
-            if (j > 0 && (choice[i][j] == 0 || best[i][j - 1] > best[i][j] ||
-                          (best[i][j - 1] == best[i][j] && cost[i][j - 1] < cost[i][j]))) {
-                best[i][j] = best[i][j - 1]; cost[i][j] = cost[i][j - 1]; choice[i][j] = 2;
-            }
-            if (i > 0 && j > 0) {
-                const root_t *r = &c->r[slot_root[j - 1]];
-                double d = fabs(t[i - 1] - r->hi), tol = tolerance(r);
-                if (d <= tol) {
-                    int b = best[i - 1][j - 1] + 1;
-                    double cc = cost[i - 1][j - 1] + d / tol;
-                    if (b > best[i][j] || (b == best[i][j] && cc < cost[i][j])) {
-                        best[i][j] = b; cost[i][j] = cc; choice[i][j] = 3;
-                    }
-                }
-            }
+    oracle_match m;
+    int i;
+    oracle_evaluate(c, h, nh, &m);
+    f->crossings += m.crossings;
+    f->touches += m.touches;
+    f->missed += m.missed;
+    f->falses += m.falses;
+    f->surface += m.surface;
+    f->entering += m.entering;
+    f->order += m.order;
+    for (i = 0; i < m.nmatched; i++) {
+        if (m.ulps[i] > f->maxulps) {
+            f->maxulps = m.ulps[i]; f->worst = cur_case; f->worst_t = m.t[i];
+            f->worst_drel = m.drel[i]; f->worst_exact = m.exact[i];
         }
-    for (i = 0; i < nh; i++) match_of_hit[i] = -1;
-    {
-        int x = nh, y = ns;
-        while (x > 0 || y > 0) {
-            int ch = choice[x][y];
-            if (ch == 3) { match_of_hit[x - 1] = slot_root[y - 1]; x--; y--; }
-            else if (ch == 1) x--;
-            else y--;
-        }
+        if (m.rel[i] > f->maxrel) f->maxrel = m.rel[i];
+        add_rel(f, m.rel[i]);
     }
-    for (i = 0; i < c->n; i++) root_hits[i] = 0;
-    for (i = 0; i < nh; i++) {
-        int ri = match_of_hit[i];
-        const root_t *r;
-        if (ri < 0) { f->falses++; continue; }
-        r = &c->r[ri];
-        root_hits[ri]++;
-        if (h[i].surface < 0 || h[i].surface > 31 || !(r->mask & (1u << h[i].surface))) f->surface++;
-        if (r->kind == 'C') {
-            double eu = fabs(err_ulps(h[i].t, r)), rel = eu * ulp_of(r->hi) / r->hi;
-            if (h[i].is_entering != r->entering) f->entering++;
-            if (eu > f->maxulps) {
-                f->maxulps = eu; f->worst = cur_case; f->worst_t = h[i].t;
-                f->worst_drel = r->drel; f->worst_exact = r->hi;
-            }
-            if (rel > f->maxrel) f->maxrel = rel;
-            add_rel(f, rel);
-        }
-    }
-    for (i = 0; i < c->n; i++)
-        if (c->r[i].kind == 'C' && root_hits[i] == 0) f->missed++;
 }
 
 static int cmp_double(const void *a, const void *b)
@@ -290,30 +162,15 @@ static void bar(const char *shape, const char *fam, const char *metric, int ok, 
 
 static void run_shape(const shape_desc *sd)
 {
-    char path[1024], line[8192];
-    FILE *fp;
-    case_t *cases = NULL;
-    long ncase = 0, cap = 0, i;
+    char path[1024], err[1200];
+    case_t *cases;
+    long ncase = 0, i;
     fam_stats fams[32];
     int nf = 0, fi, torus = sd->kind == K_TORUS;
 
     snprintf(path, sizeof path, "%s/oracle/%s.txt", RT_TEST_DATA_DIR, sd->name);
-    fp = fopen(path, "r");
-    if (!fp) fail_msg("cannot open %s", path);
-    while (fgets(line, sizeof line, fp)) {
-        if (line[0] == '#' || line[0] == '\n') continue;
-        if (ncase == cap) {
-            case_t *n;
-            cap = cap ? 2 * cap : 1024;
-            n = realloc(cases, (size_t)cap * sizeof *n);
-            assert_non_null(n);
-            cases = n;
-        }
-        if (!parse_case(line, &cases[ncase])) { fclose(fp); fail_msg("%s: bad line: %.80s", path, line); }
-        ncase++;
-    }
-    fclose(fp);
-    assert_true(ncase > 0);
+    cases = oracle_load(path, &ncase, err, sizeof err);
+    if (cases == NULL) fail_msg("%s", err);
 
     memset(fams, 0, sizeof fams);
     for (fi = 0; fi < 32; fi++) fams[fi].worst = -1;

@@ -30,30 +30,19 @@
 #include <string.h>
 #include <time.h>
 #include "rt/shapes.h"
+#include "oracle_match.h"
 #include "methods.h"
 #include "plot.h"
 
 static int timing_passes = 9;
 static double pass_ns = 1e6;       /* each pass lasts at least 1 ms */
 
-/* ---- the oracle data (format: the header of each tests/data/oracle file) -- */
-#define MAXROOTS 8
-typedef struct {
-    char kind;          /* 'C' crossing, 'T' touch, 'B' boundary */
-    int entering;
-    unsigned mask;
-    double hi, ulpfrac, drel;
-} root_t;
-
-typedef struct {
-    char fam[32];
-    int k;
-    double param;
-    unsigned flags;
-    rt_ray ray;
-    int n;
-    root_t r[MAXROOTS];
-} case_t;
+/* ---- the oracle data: tests/oracle_match.h --------------------------------- */
+#if ACC_MAX_HITS > ORACLE_MAX_HITS
+#error "oracle_evaluate takes at most ORACLE_MAX_HITS hits"
+#endif
+typedef oracle_root root_t;
+typedef oracle_case case_t;
 
 typedef struct {
     const char *name;   /* data file tests/data/oracle/<name>.txt */
@@ -88,65 +77,13 @@ static int is_well_conditioned(const char *fam)
            !strcmp(fam, "graze_axis");
 }
 
-static int parse_case(const char *line, case_t *c)
-{
-    char *e;
-    const char *p = line;
-    int n, i;
-    double v[6];
-    if (sscanf(p, "%31s %d%n", c->fam, &c->k, &n) != 2) return 0;
-    p += n;
-    c->param = strtod(p, &e); p = e;
-    c->flags = (unsigned)strtoul(p, &e, 10); p = e;
-    for (i = 0; i < 6; i++) { v[i] = strtod(p, &e); if (e == p) return 0; p = e; }
-    c->ray.start = rt_vec3_make(v[0], v[1], v[2]);
-    c->ray.dir = rt_vec3_make(v[3], v[4], v[5]);
-    c->n = (int)strtol(p, &e, 10); if (e == p) return 0; p = e;
-    if (c->n < 0 || c->n > MAXROOTS) return 0;
-    for (i = 0; i < c->n; i++) {
-        root_t *r = &c->r[i];
-        char kind[4];
-        while (*p == ' ') p++;
-        if (sscanf(p, "%3s%n", kind, &n) != 1) return 0;
-        p += n;
-        r->kind = kind[0];
-        r->entering = (int)strtol(p, &e, 10); p = e;
-        r->mask = (unsigned)strtoul(p, &e, 10); p = e;
-        r->hi = strtod(p, &e); if (e == p) return 0; p = e;
-        r->ulpfrac = strtod(p, &e); p = e;
-        r->drel = strtod(p, &e); p = e;
-        (void)strtol(p, &e, 10); p = e;                      /* multiplicity */
-        (void)strtod(p, &e); if (e == p) return 0; p = e;    /* decimal root */
-    }
-    return 1;
-}
-
 static case_t *load_cases(const char *dir, const char *name, long *ncase_out)
 {
-    char path[1024], line[8192];
-    FILE *fp;
-    case_t *cases = NULL;
-    long ncase = 0, cap = 0;
+    char path[1024], err[1200];
+    case_t *cases;
     snprintf(path, sizeof path, "%s/%s.txt", dir, name);
-    fp = fopen(path, "r");
-    if (!fp) { fprintf(stderr, "accuracy: cannot open %s\n", path); exit(1); }
-    while (fgets(line, sizeof line, fp)) {
-        if (line[0] == '#' || line[0] == '\n') continue;
-        if (ncase == cap) {
-            case_t *n;
-            cap = cap ? 2 * cap : 1024;
-            n = realloc(cases, (size_t)cap * sizeof *n);
-            if (!n) { fprintf(stderr, "accuracy: out of memory\n"); exit(1); }
-            cases = n;
-        }
-        if (!parse_case(line, &cases[ncase])) {
-            fprintf(stderr, "accuracy: %s: bad line: %.80s\n", path, line);
-            exit(1);
-        }
-        ncase++;
-    }
-    fclose(fp);
-    *ncase_out = ncase;
+    cases = oracle_load(path, ncase_out, err, sizeof err);
+    if (cases == NULL) { fprintf(stderr, "accuracy: %s\n", err); exit(1); }
     return cases;
 }
 
@@ -170,101 +107,22 @@ static void add_rel(stats *f, double v)
     f->rel[f->nrel++] = v;
 }
 
-static double ulp_of(double x)
+/* test_oracle.c's matching (oracle_match.h), into f */
+static void evaluate(const case_t *c, const rt_hitinfo *h, int nh, stats *f)
 {
-    int e;
-    frexp(x, &e);
-    return ldexp(1.0, e - 53);
-}
-
-static double err_ulps(double t, const root_t *r)
-{
-    return (t - r->hi) / ulp_of(r->hi) - r->ulpfrac;
-}
-
-static double tolerance(const root_t *r)
-{
-    double rel = 1e3 * r->drel;
-    if (rel < 1e-9) rel = 1e-9;
-    return rel * r->hi;
-}
-
-/* test_oracle.c's matching: an order-preserving matching of the reported
- * hits to the exact roots that maximises the number of matches (then
- * minimises the error); a crossing root takes one hit, a touch or boundary
- * root up to two */
-static void evaluate(const case_t *c, const rt_hitinfo *h0, int nh, stats *f)
-{
-    int slot_root[2 * MAXROOTS], ns = 0, i, j;
-    double t[ACC_MAX_HITS];
-    rt_hitinfo h[ACC_MAX_HITS];
-    int best[ACC_MAX_HITS + 1][2 * MAXROOTS + 1];
-    double cost[ACC_MAX_HITS + 1][2 * MAXROOTS + 1];
-    int choice[ACC_MAX_HITS + 1][2 * MAXROOTS + 1];
-    int match_of_hit[ACC_MAX_HITS];
-    int root_hits[MAXROOTS];
-
-    for (i = 0; i < c->n; i++) {
-        slot_root[ns++] = i;
-        if (c->r[i].kind != 'C') slot_root[ns++] = i;
-        if (c->r[i].kind == 'C') f->crossings++;
+    oracle_match m;
+    int i;
+    oracle_evaluate(c, h, nh, &m);
+    f->crossings += m.crossings;
+    f->missed += m.missed;
+    f->falses += m.falses;
+    f->wrong += m.surface + m.entering;
+    f->order += m.order;
+    for (i = 0; i < m.nmatched; i++) {
+        if (m.ulps[i] > f->maxulps) f->maxulps = m.ulps[i];
+        if (m.rel[i] > f->maxrel) f->maxrel = m.rel[i];
+        add_rel(f, m.rel[i]);
     }
-    for (i = 0; i < nh; i++) {
-        h[i] = h0[i];
-        if (!(h[i].t > 0) || !isfinite(h[i].t) || (i > 0 && h[i].t < h[i - 1].t)) f->order++;
-    }
-    for (i = 1; i < nh; i++)
-        for (j = i; j > 0 && h[j].t < h[j - 1].t; j--) { rt_hitinfo x = h[j]; h[j] = h[j - 1]; h[j - 1] = x; }
-    for (i = 0; i < nh; i++) t[i] = h[i].t;
-
-    for (i = 0; i <= nh; i++)
-        for (j = 0; j <= ns; j++) {
-            best[i][j] = 0; cost[i][j] = 0; choice[i][j] = 0;
-            if (i > 0) { best[i][j] = best[i - 1][j]; cost[i][j] = cost[i - 1][j]; choice[i][j] = 1; }
-            if (j > 0 && (choice[i][j] == 0 || best[i][j - 1] > best[i][j] ||
-                          (best[i][j - 1] == best[i][j] && cost[i][j - 1] < cost[i][j]))) {
-                best[i][j] = best[i][j - 1]; cost[i][j] = cost[i][j - 1]; choice[i][j] = 2;
-            }
-            if (i > 0 && j > 0) {
-                const root_t *r = &c->r[slot_root[j - 1]];
-                double d = fabs(t[i - 1] - r->hi), tol = tolerance(r);
-                if (d <= tol) {
-                    int b = best[i - 1][j - 1] + 1;
-                    double cc = cost[i - 1][j - 1] + d / tol;
-                    if (b > best[i][j] || (b == best[i][j] && cc < cost[i][j])) {
-                        best[i][j] = b; cost[i][j] = cc; choice[i][j] = 3;
-                    }
-                }
-            }
-        }
-    for (i = 0; i < nh; i++) match_of_hit[i] = -1;
-    {
-        int x = nh, y = ns;
-        while (x > 0 || y > 0) {
-            int ch = choice[x][y];
-            if (ch == 3) { match_of_hit[x - 1] = slot_root[y - 1]; x--; y--; }
-            else if (ch == 1) x--;
-            else y--;
-        }
-    }
-    for (i = 0; i < c->n; i++) root_hits[i] = 0;
-    for (i = 0; i < nh; i++) {
-        int ri = match_of_hit[i];
-        const root_t *r;
-        if (ri < 0) { f->falses++; continue; }
-        r = &c->r[ri];
-        root_hits[ri]++;
-        if (h[i].surface < 0 || h[i].surface > 31 || !(r->mask & (1u << h[i].surface))) f->wrong++;
-        if (r->kind == 'C') {
-            double eu = fabs(err_ulps(h[i].t, r)), rel = eu * ulp_of(r->hi) / r->hi;
-            if (h[i].is_entering != r->entering) f->wrong++;
-            if (eu > f->maxulps) f->maxulps = eu;
-            if (rel > f->maxrel) f->maxrel = rel;
-            add_rel(f, rel);
-        }
-    }
-    for (i = 0; i < c->n; i++)
-        if (c->r[i].kind == 'C' && root_hits[i] == 0) f->missed++;
 }
 
 static int cmp_double(const void *a, const void *b)
