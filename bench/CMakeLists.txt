@@ -8,6 +8,12 @@ find_package(Threads REQUIRED)
 add_executable(bench_spheres spheres.c)
 target_link_libraries(bench_spheres PRIVATE rtrace_image_static rtrace_static Threads::Threads m)
 
+# the speed-against-error report (run by bench/accuracy.sh, which builds it
+# its own way at -O2; built here too so that CI compiles it)
+add_executable(bench_accuracy accuracy/accuracy.c accuracy/methods.c accuracy/plot.c)
+target_include_directories(bench_accuracy PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/tests)
+target_link_libraries(bench_accuracy PRIVATE rtrace_image_static rtrace_static m)
+
 find_package(embree 3 QUIET)
 if(embree_FOUND)
   add_executable(bench_embree_spheres embree_spheres.c)
