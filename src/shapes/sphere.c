@@ -1,6 +1,30 @@
 /* The generic unit sphere x² + y² + z² = 1. */
+#include <float.h>
 #include "rt/shapes.h"
 #include "shapes/sphere.h"
+
+/* The rare cases (degenerate or out-of-range direction, origin near the
+ * surface, overflow, the exact centre-tangent point) go to one out-of-line
+ * routine: kept out of the common path, they cost it no register spills. */
+#if defined(__GNUC__)
+#  define RT_SPHERE_COLD __attribute__((noinline, cold))
+#else
+#  define RT_SPHERE_COLD
+#endif
+
+/* Below this, |S|² − 1 has cancelled at least one bit (S within a factor
+ * √(3/2) of the surface: secondary rays, a close camera); it is then
+ * recomputed exactly (norm2_minus_one_accurate). */
+#define RT_SPHERE_NEAR_SURFACE 0.5
+
+/* Within this band around tangency, 1 − l·l would be dominated by the rounding
+ * of l·l (up to ~1.5 ulp of 1, amplified by 1/|1 − l·l|), so it is factored as
+ * (1 − |l|)(1 + |l|), exact when l is (an axis-aligned grazing ray).  Outside
+ * it the amplification is at most 4×, i.e. ≤ 3 ulps of 1 − l·l, and since
+ * |S|² − 1 ≥ 1/2 on the common path (|b| ≥ √a·0.86 when the origin is
+ * outside) at most ~1.5 ulps reach the roots; inside the sphere 1 − l·l ≥ 1/2
+ * always.  0.5 and 0.125 gave the same max ulps on every oracle family. */
+#define RT_SPHERE_TANGENT_BAND 0.25
 
 /* S·S − 1 to a few ulps of the result even when S lies near the sphere and
  * the difference cancels: the products are split exactly with fma and the
@@ -19,16 +43,29 @@ static double norm2_minus_one_accurate(rt_vec3 S)
     return s + e;
 }
 
+/* 1 − |l|² for the perpendicular offset l (ll = l·l): near tangency the
+ * subtraction would keep only the rounding of l·l, so there it is factored as
+ * (1 − |l|)(1 + |l|), exact when l is. */
+static double one_minus_norm2(double ll)
+{
+    double d = 1.0 - ll;
+    if (fabs(d) < RT_SPHERE_TANGENT_BAND) {
+        double len_l = sqrt(ll);
+        d = (1.0 - len_l) * (1.0 + len_l);
+    }
+    return d;
+}
+
 /*
  * The textbook solves a t² + 2b t + c = 0 with the discriminant b² − ac, which
  * cancels catastrophically for far origins (b² ≈ ac) and for grazing rays.
  * Here (Haines et al., Ray Tracing Gems ch. 7) the discriminant comes from the
  * ray's perpendicular offset l from the centre: disc = a (1 − |l|²), with
- * 1 − |l|² formed as (1 − |l|)(1 + |l|) near tangency, which keeps full
- * relative accuracy there; the two roots are then c/q and q/a (no
- * cancellation).
+ * 1 − |l|² factored near tangency (one_minus_norm2); the two roots are then
+ * c/q and q/a (no cancellation).  This is the complete routine, every case;
+ * sphere_roots_fast below is the same arithmetic for the common case.
  */
-int rt__sphere_roots(const rt_ray *ray, double *t0_out, double *t1_out)
+static RT_SPHERE_COLD int sphere_roots_general(const rt_ray *ray, double *t0_out, double *t1_out)
 {
     const rt_vec3 S = ray->start, c = ray->dir;
     double a = rt_vec3_dot(c, c);
@@ -40,21 +77,14 @@ int rt__sphere_roots(const rt_ray *ray, double *t0_out, double *t1_out)
     b = -rt_vec3_dot(S, c);            /* the textbook's −b            */
     k = b / a;                         /* time of closest approach     */
     l = rt_vec3_add_scaled(S, c, k);   /* perpendicular offset         */
-    disc = 1.0 - rt_vec3_dot(l, l);
-    /* near tangency (|1 − l·l| small) the subtraction would keep only the
-     * rounding of l·l: factor it as (1 − |l|)(1 + |l|), exact when l is */
-    if (fabs(disc) < 0.5) {
-        double len_l = rt_vec3_length(l);
-        disc = (1.0 - len_l) * (1.0 + len_l);
-    }
-    disc *= a;
+    disc = one_minus_norm2(rt_vec3_dot(l, l)) * a;
     if (!(disc >= 0) || !isfinite(disc))
         return 0;
     cc = rt_vec3_dot(S, S) - 1.0;
     if (!isfinite(cc))
         return 0;                      /* |S|² overflows: beyond double range */
-    /* below 1/2 the subtraction has cancelled bits away: redo it exactly */
-    if (fabs(cc) < 0.5)
+    /* near the surface the subtraction has cancelled bits away: redo it exactly */
+    if (fabs(cc) < RT_SPHERE_NEAR_SURFACE)
         cc = norm2_minus_one_accurate(S);
     q = b + (b >= 0 ? sqrt(disc) : -sqrt(disc));
     if (q == 0) {                      /* S at the centre-tangent point: b = disc = 0 */
@@ -69,12 +99,68 @@ int rt__sphere_roots(const rt_ray *ray, double *t0_out, double *t1_out)
     return 1;
 }
 
-int rt_sphere_hit(const rt_ray *ray, rt_hitinfo hits[RT_SPHERE_MAX_HITS])
+/*
+ * The common case of the same computation: 1 when the roots are in *t0 <=
+ * *t1, 0 for a miss, −1 when sphere_roots_general must decide (a not a
+ * normal double, |S|² − 1 near 0 or overflowing, disc overflowing, q = 0).
+ * Written for the latency chain and the branch predictor: one division before
+ * the square root (k), the |S|² − 1 check after the miss exit, the roots by
+ * the sign of b (ordered without a data-dependent swap).
+ */
+static int sphere_roots_fast(const rt_ray *ray, double *t0_out, double *t1_out)
 {
-    double t0, t1;
+    const rt_vec3 S = ray->start, c = ray->dir;
+    double a = rt_vec3_dot(c, c);
+    double b = -rt_vec3_dot(S, c);
+    double cc = rt_vec3_dot(S, S) - 1.0;
+    double k, disc, fb, q, u, v, lo, hi;
+    rt_vec3 l;
+    int neg;
+
+    if (!(a >= DBL_MIN && a <= DBL_MAX))
+        return -1;
+    k = b / a;
+    l = rt_vec3_add_scaled(S, c, k);
+    disc = one_minus_norm2(rt_vec3_dot(l, l)) * a;
+    if (!(disc >= 0))
+        return 0;                      /* a miss (or NaN input) */
+    if (!(fabs(cc) >= RT_SPHERE_NEAR_SURFACE && cc <= DBL_MAX && disc <= DBL_MAX))
+        return -1;
+    /* |b| and its sign before the square root: nothing bitwise on b after it */
+    fb = fabs(b);
+    neg = b < 0;
+    q = fb + sqrt(disc);               /* |b| + √disc: no cancellation */
+    if (q == 0)
+        return -1;
+    u = cc / q;                        /* the root nearer 0 (up to sign) */
+    v = q / a;
+    if (neg) {                         /* roots (b ∓ √disc)/a = −v, −u */
+        lo = -v;
+        hi = -u;
+    } else {
+        lo = u;
+        hi = v;
+    }
+    if (lo > hi) {                     /* only by rounding at tangency */
+        double tmp = lo; lo = hi; hi = tmp;
+    }
+    *t0_out = lo;
+    *t1_out = hi;
+    return 1;
+}
+
+int rt__sphere_roots(const rt_ray *ray, double *t0_out, double *t1_out)
+{
+    int st = sphere_roots_fast(ray, t0_out, t1_out);
+    if (st < 0)
+        return sphere_roots_general(ray, t0_out, t1_out);
+    return st;
+}
+
+static int sphere_hits(const rt_ray *ray, double t0, double t1,
+                       rt_hitinfo hits[RT_SPHERE_MAX_HITS])
+{
     int n = 0;
-    if (!rt__sphere_roots(ray, &t0, &t1))
-        return 0;
     if (t0 > 0) {
         hits[n].t = t0;
         hits[n].is_entering = 1;
@@ -92,4 +178,23 @@ int rt_sphere_hit(const rt_ray *ray, rt_hitinfo hits[RT_SPHERE_MAX_HITS])
         hits[i].normal = hits[i].point;
     }
     return n;
+}
+
+static RT_SPHERE_COLD int sphere_hit_general(const rt_ray *ray, rt_hitinfo hits[RT_SPHERE_MAX_HITS])
+{
+    double t0, t1;
+    if (!sphere_roots_general(ray, &t0, &t1))
+        return 0;
+    return sphere_hits(ray, t0, t1, hits);
+}
+
+int rt_sphere_hit(const rt_ray *ray, rt_hitinfo hits[RT_SPHERE_MAX_HITS])
+{
+    double t0, t1;
+    int st = sphere_roots_fast(ray, &t0, &t1);
+    if (st < 0)
+        return sphere_hit_general(ray, hits);   /* a tail call: nothing live */
+    if (st == 0)
+        return 0;
+    return sphere_hits(ray, t0, t1, hits);
 }
