@@ -121,6 +121,38 @@ static void sphere_far_origin_is_accurate(void **state)
     assert_ulps(h[0].t, 1e8 - 0.8, 1);
 }
 
+static void sphere_rare_cases_take_the_complete_routine(void **state)
+{
+    /* an origin on the surface, |S|·|c| ~ 1e300: cases the common path
+     * hands on must still give the exact answers */
+    rt_hitinfo h[2];
+    rt_ray r = ray(1, 0, 0, -1, 0, 0);   /* leaving the surface inward */
+    (void)state;
+    assert_int_equal(rt_sphere_hit(&r, h), 1);
+    assert_ulps(h[0].t, 2.0, 0);
+    assert_false(h[0].is_entering);
+    r = ray(0, 0, -1e150, 0, 0, 1e150);
+    assert_int_equal(rt_sphere_hit(&r, h), 2);
+    assert_ulps(h[0].t, 1.0 - 1e-150, 1);
+    assert_ulps(h[1].t, 1.0 + 1e-150, 1);
+}
+
+static void sphere_sure_miss_test_keeps_hairline_hits(void **state)
+{
+    /* the early exit on the textbook discriminant must not take hits a hair
+     * inside the silhouette, from near and from far */
+    rt_hitinfo h[2];
+    const double off = 1.0 - 0x1p-40;
+    rt_ray r = ray(-3, off, 0, 1, 0, 0);
+    (void)state;
+    assert_int_equal(rt_sphere_hit(&r, h), 2);
+    assert_true(h[0].t < 3 && h[1].t > 3);
+    r = ray(-1e6, off, 0, 1, 0, 0);
+    assert_int_equal(rt_sphere_hit(&r, h), 2);
+    r = ray(-3, 1.0 + 0x1p-40, 0, 1, 0, 0);
+    assert_int_equal(rt_sphere_hit(&r, h), 0);
+}
+
 static void sphere_degenerate_rays_give_no_hits(void **state)
 {
     rt_hitinfo h[2];
@@ -179,6 +211,8 @@ int main(void)
         cmocka_unit_test(sphere_behind_the_ray_is_not_hit),
         cmocka_unit_test(sphere_far_origin_is_accurate),
         cmocka_unit_test(sphere_degenerate_rays_give_no_hits),
+        cmocka_unit_test(sphere_rare_cases_take_the_complete_routine),
+        cmocka_unit_test(sphere_sure_miss_test_keeps_hairline_hits),
         cmocka_unit_test(sphere_random_hits_lie_on_the_surface),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

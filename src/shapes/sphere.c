@@ -26,6 +26,15 @@
  * always.  0.5 and 0.125 gave the same max ulps on every oracle family. */
 #define RT_SPHERE_TANGENT_BAND 0.25
 
+/* A bound on the rounding error of the textbook discriminant b² − a(|S|² − 1),
+ * in units of DBL_EPSILON · a(|S|² + 1): the dot products a, S·c and S·S are
+ * each within 3u of their (absolute) value, u = DBL_EPSILON/2, and |b|² <= a|S|²
+ * (Cauchy–Schwarz), so the computed value is within ~16u · a(|S|² + 1) of the
+ * exact a(1 − |l|²); 16 ε leaves a factor 2 for the second-order terms.  With
+ * a >= DBL_MIN the bound is also above any underflow.  Below −bound the ray
+ * surely misses, decided before any division or square root. */
+#define RT_SPHERE_SURE_MISS_EPS 16
+
 /* S·S − 1 to a few ulps of the result even when S lies near the sphere and
  * the difference cancels: the products are split exactly with fma and the
  * sum is compensated (Ogita–Rump–Oishi Dot2).  Used only in that case. */
@@ -119,6 +128,10 @@ static int sphere_roots_fast(const rt_ray *ray, double *t0_out, double *t1_out)
 
     if (!(a >= DBL_MIN && a <= DBL_MAX))
         return -1;
+    /* the sure misses exit as early as the textbook's (overflow gives NaN or
+     * an infinite bound: no exit) */
+    if (b * b - a * cc < -(RT_SPHERE_SURE_MISS_EPS * DBL_EPSILON) * (a * (cc + 2.0)))
+        return 0;
     k = b / a;
     l = rt_vec3_add_scaled(S, c, k);
     disc = one_minus_norm2(rt_vec3_dot(l, l)) * a;
