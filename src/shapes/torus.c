@@ -131,36 +131,47 @@ static double first_guess(double a, double b, double fa, double fb,
     return x;
 }
 
-/* First guess for the root of F in [a, b] (F of sign sa at a, −sa at b):
- * the nearest root, on the bracket's side, of the local quadratic model
- * F(e) + F'(e) h + F''(e) h² / 2 at the end e with the smaller |F| (both
- * ends are usually critical points or near them; the model is excellent on
- * thin tori, where F ≈ 4 G is nearly quadratic across the tube) or of the
- * model F(e) + h⁴, whichever is nearer; regula falsi, then the midpoint,
- * when neither has a root inside. */
-static double root_guess(double a, double b, const double fa[3],
-                         const double fb[3])
+/* The root, on the side dir (+1: x > e, −1: x < e), of the local models of
+ * a function with values fe[] = f, f', f'' at e: the nearest root of the
+ * quadratic model f + f' h + f'' h² / 2, or of the pure quartic model f + h⁴
+ * (4th-order contact, e.g. a ray tangent to the top circle, where the
+ * quadratic one fails) when that is nearer or the quadratic one is not in
+ * (a, b).  Possibly outside (a, b): the caller checks. */
+static double model_root(double e, double dir, const double fe[3], double a,
+                         double b)
 {
-    int from_a = fabs(fa[0]) <= fabs(fb[0]);
-    const double *fe = from_a ? fa : fb;
-    double e = from_a ? a : b, dir = from_a ? 1.0 : -1.0, x = a - 1.0;
+    double x = e - dir;
     double disc = fe[1] * fe[1] - 2.0 * fe[0] * fe[2];
     if (disc >= 0.0) {
+        /* the two roots h2 = 2f / w (the smaller) and h1 = w / f'': h2 when
+         * it is on the side dir, else h1 (one division on the common path) */
         double w = -(fe[1] + copysign(sqrt(disc), fe[1]));
-        double h1 = w / fe[2], h2 = 2.0 * fe[0] / w;   /* the two roots */
-        double h = h1 * dir > 0.0 ? h1 : h2;
-        if (h2 * dir > 0.0 && fabs(h2) < fabs(h))
-            h = h2;
+        double h = 2.0 * fe[0] / w;
+        if (!(h * dir > 0.0)) {
+            double h1 = w / fe[2];
+            if (h1 * dir > 0.0)
+                h = h1;
+        }
         x = e + h;
     }
     if (fe[0] < 0.0) {
-        /* the pure quartic model F(e) + h⁴ (4th-order contact, e.g. a ray
-         * tangent to the top circle, where the quadratic one fails): the
-         * nearer of the two guesses */
         double h4 = sqrt(sqrt(-fe[0]));
         if (!(x > a && x < b) || h4 < fabs(x - e))
             x = e + dir * h4;
     }
+    return x;
+}
+
+/* First guess for the root of F in [a, b] (F of sign sa at a, −sa at b):
+ * the model root (above) at the end with the smaller |F| (both ends are
+ * usually critical points or near them; the quadratic model is excellent on
+ * thin tori, where F ≈ 4 G is nearly quadratic across the tube); regula
+ * falsi, then the midpoint, when it is not inside. */
+static double root_guess(double a, double b, const double fa[3],
+                         const double fb[3])
+{
+    int from_a = fabs(fa[0]) <= fabs(fb[0]);
+    double x = from_a ? model_root(a, 1.0, fa, a, b) : model_root(b, -1.0, fb, a, b);
     if (!(x > a && x < b))
         x = a + (b - a) * (fa[0] / (fa[0] - fb[0]));
     if (!(x > a && x < b))
@@ -232,21 +243,49 @@ static int sign_at(const torus_line *L, double u, double f[3], int *noisy)
     return g > 0 ? 1 : g < 0 ? -1 : 0;
 }
 
+/* G and its first two derivatives along P0 + d u at u = x. */
+static double tube_g_d(const torus_line *L, double x, double *g1, double *g2)
+{
+    double px = L->P0.x + L->d.x * x, py = L->P0.y + L->d.y * x;
+    double pz = L->P0.z + L->d.z * x;
+    double rho = sqrt(px * px + py * py), irho = 1.0 / rho;
+    double rp = (px * L->d.x + py * L->d.y) * irho;        /* ρ'(u) */
+    double A = L->d.x * L->d.x + L->d.y * L->d.y;
+    *g1 = 2.0 * ((rho - 1.0) * rp + pz * L->d.z);
+    *g2 = 2.0 * (rp * rp + (rho - 1.0) * (A - rp * rp) * irho + L->d.z * L->d.z);
+    return (rho - 1.0) * (rho - 1.0) + (pz - L->r) * (pz + L->r);
+}
+
 /* The root of G(P0 + d u) in [a, b], G of sign sa at a: safeguarded Newton
  * on the accurate tube function, for brackets with an end where F is lost
  * in its rounding noise (near-tangent rays, roots next to a culling end).
- * Starts from the end `start`, next to which the root is expected. */
+ * Starts from the end `start`, next to which the root is expected, with the
+ * root of G's local quadratic model there (that end is usually a critical
+ * point of F, where G' ~ 0 and a plain Newton step would be thrown far). */
 static double g_refine(const torus_line *L, double a, double b, int sa,
                        double start)
 {
-    double x = start, ga = 0.0, gb = 0.0;
+    double x, ga = 0.0, gb = 0.0, ge[3];
+    ge[0] = tube_g_d(L, start, &ge[1], &ge[2]);
+    /* G's own sign at `start` contradicts the one the bracket was built on:
+     * the root is within G's rounding of `start`, where Newton (overshooting
+     * out of the bracket) and bisection would crawl.  A point a step
+     * tolerance inside: the final polish along the original ray, which may
+     * only move inside the bracket, then places it on either side. */
+    if (!((ge[0] > 0) == ((start == a) == (sa > 0)))) {
+        x = start == a ? a + TORUS_STEP_TOL : b - TORUS_STEP_TOL;
+        return x > a && x < b ? x : 0.5 * (a + b);
+    }
+    x = model_root(start, start == a ? 1.0 : -1.0, ge, a, b);
+    if (!(x > a && x < b))
+        x = start;
     for (int it = 0; it < TORUS_MAX_ITER; it++) {
         double px = L->P0.x + L->d.x * x, py = L->P0.y + L->d.y * x;
         double pz = L->P0.z + L->d.z * x;
         double rho = sqrt(px * px + py * py);
         double g = (rho - 1.0) * (rho - 1.0) + (pz - L->r) * (pz + L->r);
-        double dg = 2.0 * ((1.0 - 1.0 / rho) * (px * L->d.x + py * L->d.y)
-                           + pz * L->d.z);
+        /* G' ρ / 2: G's step g / G' with one division */
+        double dgr = (rho - 1.0) * (px * L->d.x + py * L->d.y) + rho * pz * L->d.z;
         double xn;
         int fell = 1;           /* no trusted values at the ends: no secant */
         if (g == 0.0)
@@ -254,7 +293,7 @@ static double g_refine(const torus_line *L, double a, double b, int sa,
         if (x > a && x < b) {
             if ((g > 0) == (sa > 0)) { a = x; ga = g; } else { b = x; gb = g; }
         }
-        xn = fallback_iterate(x - g / dg, a, b, ga, gb, &fell);
+        xn = fallback_iterate(x - 0.5 * g * rho / dgr, a, b, ga, gb, &fell);
         if (fabs(xn - x) <= TORUS_STEP_TOL)
             return xn;
         x = xn;
@@ -283,6 +322,41 @@ static double root_refine(const torus_line *L, double a, double b, int sa,
     return x;
 }
 
+/* One Newton step on G along the original ray S + c t from t, kept only if
+ * it stays inside the bracket [ta, tb]: ~1 ulp of position for every r (the
+ * expanded quartic only gives ~ulp / r) and full relative accuracy of small
+ * t.  `extended`: the root came from a bracket with an end in F's noise
+ * (near-tangent); there G's own double rounding along the ray (~r·ulp)
+ * moves the ill-conditioned root by many ulps, so the step is taken in long
+ * double (11 more bits on x87; no worse than double elsewhere).  *nrm: the
+ * outward normal ρ ∇G/2 = ((ρ − 1) x, (ρ − 1) y, ρ z) at the point before
+ * the (sub-ulp-of-r) step. */
+static double polish_t(double t, double ta, double tb, rt_vec3 S, rt_vec3 c,
+                       double r, int extended, rt_vec3 *nrm)
+{
+    double tn;
+    if (extended) {
+        long double x = S.x + (long double)c.x * t;
+        long double y = S.y + (long double)c.y * t;
+        long double z = S.z + (long double)c.z * t;
+        long double rho = sqrtl(x * x + y * y), k = rho - 1.0L;
+        long double g = k * k + (z - r) * (z + r);
+        long double dgr = k * (x * c.x + y * c.y) + rho * z * c.z;
+        tn = (double)(t - 0.5L * g * rho / dgr);
+        *nrm = rt_vec3_make((double)(k * x), (double)(k * y), (double)(rho * z));
+    } else {
+        double x = S.x + c.x * t, y = S.y + c.y * t, z = S.z + c.z * t;
+        double rho = sqrt(x * x + y * y);   /* > 0: the axis is far from the tube */
+        double k = rho - 1.0;
+        double g = k * k + (z - r) * (z + r);
+        /* G' ρ / 2, so that the step g / G' takes one division */
+        double dgr = k * (x * c.x + y * c.y) + rho * z * c.z;
+        tn = t - 0.5 * g * rho / dgr;
+        *nrm = rt_vec3_make(k * x, k * y, rho * z);
+    }
+    return tn >= ta && tn <= tb ? tn : t;
+}
+
 int rt_torus_hit(double r, const rt_ray *ray, rt_hitinfo hits[RT_TORUS_MAX_HITS])
 {
     const rt_vec3 S = ray->start, c = ray->dir;
@@ -291,6 +365,7 @@ int rt_torus_hit(double r, const rt_ray *ray, rt_hitinfo hits[RT_TORUS_MAX_HITS]
     double len2, inv, icl, t0, e, D2, D, R, h, lo, hi, u_start;
     double A, B, C, rhoc, q0, G0;
     double pts[6], val[6][3];
+    rt_vec3 nrm;
     int sgn[6], noisy[6], np, n = 0, lo_is_start = 0;
 
     if (!(r > 0.0 && r < 1.0))
@@ -331,7 +406,8 @@ int rt_torus_hit(double r, const rt_ray *ray, rt_hitinfo hits[RT_TORUS_MAX_HITS]
     R = 1.0 + r;
     if (D > R + TORUS_SLACK)
         return 0;
-    h = sqrt(fmax(0.0, (R - D) * (R + D))) + TORUS_SLACK;
+    h = (R - D) * (R + D);
+    h = (h > 0.0 ? sqrt(h) : 0.0) + TORUS_SLACK;
     lo = -h;
     hi = h;
     u_start = -t0;                        /* u at t = 0 */
@@ -434,7 +510,7 @@ int rt_torus_hit(double r, const rt_ray *ray, rt_hitinfo hits[RT_TORUS_MAX_HITS]
     {
         int last = 0;
         for (int i = 1; i < np && n < RT_TORUS_MAX_HITS; i++) {
-            double u, t, ta, tb;
+            double u, t;
             if (sgn[i] == 0 || sgn[i] == sgn[last]) {
                 if (sgn[i] != 0)
                     last = i;
@@ -446,31 +522,18 @@ int rt_torus_hit(double r, const rt_ray *ray, rt_hitinfo hits[RT_TORUS_MAX_HITS]
             else
                 u = root_refine(&L, pts[last], pts[i], sgn[last], val[last],
                                 val[i]);
-            /* 5. polish on G along the original ray (one Newton step; kept
-             * only if it stays inside the bracket) */
-            t = (t0 + u) * icl;
-            ta = (t0 + pts[last]) * icl;
-            tb = (t0 + pts[i]) * icl;
-            {
-                double x = S.x + c.x * t, y = S.y + c.y * t, z = S.z + c.z * t;
-                double rho = sqrt(x * x + y * y);
-                double k = 1.0 - 1.0 / rho;   /* rho > 0: the axis is far from the tube */
-                double g = (rho - 1.0) * (rho - 1.0) + (z - r) * (z + r);
-                double dg = 2.0 * (k * (x * c.x + y * c.y) + z * c.z);
-                double tn = t - g / dg;
-                if (tn >= ta && tn <= tb)
-                    t = tn;
-                if (t > 0.0 && t <= DBL_MAX) {  /* |c| tiny: t may overflow */
-                    /* the outward normal ∇G/2 = ((1 − 1/ρ) x, (1 − 1/ρ) y, z),
-                     * from the point before the (sub-ulp-of-r) polish step */
-                    rt_hitinfo *hp = &hits[n++];
-                    hp->t = t;
-                    hp->is_entering = sgn[i] < 0;
-                    hp->surface = 0;
-                    hp->object = NULL;
-                    hp->point = rt_ray_at(ray, t);
-                    hp->normal = rt_vec3_make(k * x, k * y, z);
-                }
+            /* 5. polish on G along the original ray */
+            t = polish_t((t0 + u) * icl, (t0 + pts[last]) * icl,
+                         (t0 + pts[i]) * icl, S, c, r,
+                         noisy[last] || noisy[i], &nrm);
+            if (t > 0.0 && t <= DBL_MAX) {  /* |c| tiny: t may overflow */
+                rt_hitinfo *hp = &hits[n++];
+                hp->t = t;
+                hp->is_entering = sgn[i] < 0;
+                hp->surface = 0;
+                hp->object = NULL;
+                hp->point = rt_ray_at(ray, t);
+                hp->normal = nrm;
             }
             last = i;
         }
