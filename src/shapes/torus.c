@@ -47,6 +47,7 @@
  * from the polish on G in any case; a critical point needs far less than
  * full precision (an error δ changes G there by only ~δ²). */
 #define TORUS_STEP_STOP 1e-9
+#define TORUS_ROOT_STOP 1e-5
 /* Steps below this (a few ulps of |u| <= 2) end the iteration on G (used
  * near tangency, where convergence may be only linear). */
 #define TORUS_STEP_TOL (4.0 * DBL_EPSILON)
@@ -188,24 +189,32 @@ static double root_guess(double a, double b, const double fa[3],
  * to the root).  The one home of that rule, for critical points and roots. */
 static double halley_step(double x, double f, double f1, double f2, int sa,
                           double *a, double *b, double *fa, double *fb,
-                          int *fell, int *done)
+                          int *fell, int *done, double stop)
 {
     double xh, xn;
-    if ((f > 0) == (sa > 0)) { *a = x; *fa = f; } else { *b = x; *fb = f; }
+    int to_a = (f > 0) == (sa > 0);     /* selects, not branches: unpredictable */
+    *a = to_a ? x : *a;
+    *fa = to_a ? f : *fa;
+    *b = to_a ? *b : x;
+    *fb = to_a ? *fb : f;
     xh = x - 2.0 * f * f1 / (2.0 * f1 * f1 - f * f2);
     xn = fallback_iterate(xh, *a, *b, *fa, *fb, fell);
-    *done = xn == xh && fabs(xn - x) <= TORUS_STEP_STOP && fabs(f * f2) <= f1 * f1;
+    *done = (xn == xh) & (fabs(xn - x) <= stop) & (fabs(f * f2) <= f1 * f1);
     return xn;
 }
 
 /* A root of F'(u) = 4u³ + 2pu + q in [a, b], F' of sign sa at a; fa, fb the
- * values of F' there; crit_a/b: the end is a root of F''.  Halley. */
+ * values of F' there; crit_a/b: the end is a root of F''.  Halley.  When the
+ * search stops early at a point where F is surely beyond zero, F, F', F'' there
+ * go to fx[] and *sgn gets the torus function's sign (else *sgn = 0: the
+ * caller evaluates). */
 static double crit_refine(const torus_line *L, double a, double b, int sa,
                           double fa, double fb, int crit_a, int crit_b,
-                          int convex)
+                          int convex, double fx[3], int *sgn)
 {
     double x = first_guess(a, b, fa, fb, 24.0 * a, 24.0 * b, crit_a, crit_b);
     int fell = 0, done;
+    *sgn = 0;
     for (int it = 0; it < TORUS_MAX_ITER; it++) {
         double x2 = x * x;
         double f = (4.0 * x2 + 2.0 * L->p) * x + L->q;
@@ -216,9 +225,15 @@ static double crit_refine(const torus_line *L, double a, double b, int sa,
             return x;
         /* F surely on the far side of zero from the piece's ends: x already
          * separates the piece's two roots (F is convex or concave on it) */
-        if (convex ? fv < -eb : fv > eb)
+        if (convex ? fv < -eb : fv > eb) {
+            fx[0] = fv;
+            fx[1] = d1;
+            fx[2] = d2;
+            *sgn = convex ? -1 : 1;
             return x;
-        xn = halley_step(x, f, f1, f2, sa, &a, &b, &fa, &fb, &fell, &done);
+        }
+        xn = halley_step(x, f, f1, f2, sa, &a, &b, &fa, &fb, &fell, &done,
+                         TORUS_STEP_STOP);
         if (done)
             return xn;
         x = xn;
@@ -314,7 +329,8 @@ static double root_refine(const torus_line *L, double a, double b, int sa,
         double f = quartic(L, x, &f1, &f2, &eb);
         if (fabs(f) <= eb)      /* in F's rounding noise: G polishes later */
             return x;
-        xn = halley_step(x, f, f1, f2, sa, &a, &b, &fa, &fb, &fell, &done);
+        xn = halley_step(x, f, f1, f2, sa, &a, &b, &fa, &fb, &fell, &done,
+                         TORUS_ROOT_STOP);
         if (done)
             return xn;
         x = xn;
@@ -334,25 +350,21 @@ static double root_refine(const torus_line *L, double a, double b, int sa,
 static double polish_t(double t, double ta, double tb, rt_vec3 S, rt_vec3 c,
                        double r, int extended, rt_vec3 *nrm)
 {
-    double tn;
+    double x = S.x + c.x * t, y = S.y + c.y * t, z = S.z + c.z * t;
+    double rho = sqrt(x * x + y * y);   /* > 0: the axis is far from the tube */
+    double k = rho - 1.0;
+    /* G' ρ / 2, so that the step G / G' takes one division */
+    double dgr = k * (x * c.x + y * c.y) + rho * z * c.z;
+    double tn, w = 0.5 * rho / dgr;
+    *nrm = rt_vec3_make(k * x, k * y, rho * z);
     if (extended) {
-        long double x = S.x + (long double)c.x * t;
-        long double y = S.y + (long double)c.y * t;
-        long double z = S.z + (long double)c.z * t;
-        long double rho = sqrtl(x * x + y * y), k = rho - 1.0L;
-        long double g = k * k + (z - r) * (z + r);
-        long double dgr = k * (x * c.x + y * c.y) + rho * z * c.z;
-        tn = (double)(t - 0.5L * g * rho / dgr);
-        *nrm = rt_vec3_make((double)(k * x), (double)(k * y), (double)(rho * z));
+        long double lx = S.x + (long double)c.x * t;
+        long double ly = S.y + (long double)c.y * t;
+        long double lz = S.z + (long double)c.z * t;
+        long double lk = sqrtl(lx * lx + ly * ly) - 1.0L;
+        tn = (double)(t - (lk * lk + (lz - r) * (lz + r)) * w);
     } else {
-        double x = S.x + c.x * t, y = S.y + c.y * t, z = S.z + c.z * t;
-        double rho = sqrt(x * x + y * y);   /* > 0: the axis is far from the tube */
-        double k = rho - 1.0;
-        double g = k * k + (z - r) * (z + r);
-        /* G' ρ / 2, so that the step g / G' takes one division */
-        double dgr = k * (x * c.x + y * c.y) + rho * z * c.z;
-        tn = t - 0.5 * g * rho / dgr;
-        *nrm = rt_vec3_make(k * x, k * y, rho * z);
+        tn = t - (k * k + (z - r) * (z + r)) * w;
     }
     return tn >= ta && tn <= tb ? tn : t;
 }
@@ -370,8 +382,14 @@ int rt_torus_hit(double r, const rt_ray *ray, rt_hitinfo hits[RT_TORUS_MAX_HITS]
 
     if (!(r > 0.0 && r < 1.0))
         return 0;
-    if (!rt_vec3_is_finite(S) || !rt_vec3_is_finite(c))
-        return 0;
+    {
+        /* x − x is 0 for finite x and NaN for NaN or ±Inf: one test for all
+         * six components */
+        double fin = ((S.x - S.x) + (S.y - S.y)) + ((S.z - S.z) + (c.x - c.x)) +
+                     ((c.y - c.y) + (c.z - c.z));
+        if (!(fin == 0.0))
+            return 0;
+    }
 
     /* 1. unit direction; |c|² is rescaled by a power of two first when it
      * would overflow or lose precision to underflow */
@@ -466,17 +484,22 @@ int rt_torus_hit(double r, const rt_ray *ray, rt_hitinfo hits[RT_TORUS_MAX_HITS]
         for (int i = 0; i < nc; i++)
             cv[i] = (4.0 * cp[i] * cp[i] + 2.0 * L.p) * cp[i] + L.q;
         for (int i = 0; i + 1 < nc; i++) {
-            if (cv[i] == 0.0 && i > 0)
+            if (cv[i] == 0.0 && i > 0) {
+                sgn[np] = 0;
                 pts[np++] = cp[i];
-            else if ((cv[i] < 0.0 && cv[i + 1] > 0.0) ||
-                     (cv[i] > 0.0 && cv[i + 1] < 0.0))
-                pts[np++] = crit_refine(&L, cp[i], cp[i + 1],
-                                        cv[i] > 0.0 ? 1 : -1, cv[i], cv[i + 1],
-                                        i > 0, i + 1 < nc - 1,
-                                        /* convex piece: F'' > 0 at its
-                                         * midpoint (off the roots of F'') */
-                                        3.0 * (cp[i] + cp[i + 1]) *
-                                        (cp[i] + cp[i + 1]) + 2.0 * L.p > 0.0);
+            } else if ((cv[i] < 0.0 && cv[i + 1] > 0.0) ||
+                       (cv[i] > 0.0 && cv[i + 1] < 0.0)) {
+                pts[np] = crit_refine(&L, cp[i], cp[i + 1],
+                                      cv[i] > 0.0 ? 1 : -1, cv[i], cv[i + 1],
+                                      i > 0, i + 1 < nc - 1,
+                                      /* convex piece: F'' > 0 at its
+                                       * midpoint (off the roots of F'') */
+                                      3.0 * (cp[i] + cp[i + 1]) *
+                                      (cp[i] + cp[i + 1]) + 2.0 * L.p > 0.0,
+                                      val[np], &sgn[np]);
+                noisy[np] = 0;
+                np++;
+            }
         }
     }
     pts[np++] = hi;
@@ -484,7 +507,8 @@ int rt_torus_hit(double r, const rt_ray *ray, rt_hitinfo hits[RT_TORUS_MAX_HITS]
     /* 3b. signs at the points.  The ends of [lo, hi] are outside the torus,
      * except lo when it is the ray's start: then ask G at S itself. */
     for (int i = 1; i < np - 1; i++)
-        sgn[i] = sign_at(&L, pts[i], val[i], &noisy[i]);
+        if (sgn[i] == 0)        /* not already known from the search */
+            sgn[i] = sign_at(&L, pts[i], val[i], &noisy[i]);
     {
         double eb;
         val[0][0] = quartic(&L, pts[0], &val[0][1], &val[0][2], &eb);
