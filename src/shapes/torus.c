@@ -47,6 +47,10 @@
  * from the polish on G in any case; a critical point needs far less than
  * full precision (an error δ changes G there by only ~δ²). */
 #define TORUS_STEP_STOP 1e-9
+/* The same rule for the Halley iteration on a root of F, which is followed
+ * by the Newton polish on G: after a step below this the iterate is within
+ * ~C·step³ (≲ 1e-15 C) of the root and the polish squares that; measured on
+ * the oracle data, 1e-4 already moves the last bit of some medians. */
 #define TORUS_ROOT_STOP 1e-5
 /* Steps below this (a few ulps of |u| <= 2) end the iteration on G (used
  * near tangency, where convergence may be only linear). */
@@ -316,26 +320,51 @@ static double g_refine(const torus_line *L, double a, double b, int sa,
     return x;
 }
 
-/* The root of F in [a, b] where the torus function has sign sa at a and −sa
- * at b; fa, fb the computed F there (F is outside its rounding noise at
- * both); crit_a/b: the end is a critical point of F.  Halley. */
-static double root_refine(const torus_line *L, double a, double b, int sa,
-                          const double Fa[3], const double Fb[3])
+/* The roots of F in the brackets [pts[ia[k]], pts[ib[k]]], k < nj, where
+ * the torus function has sign sgn[ia[k]] at the left end and the opposite
+ * at the right; val[]: F, F', F'' at the points (F outside its rounding
+ * noise at both ends).  Halley from the model guess, the brackets in
+ * lock-step: the iterations of different roots are independent, so the core
+ * overlaps them instead of waiting for one root's last division before
+ * starting the next.  Each root follows exactly the iteration it would
+ * follow alone. */
+static void roots_refine(const torus_line *L, int nj, const int ia[],
+                         const int ib[], const double pts[],
+                         const double (*val)[3], const int sgn[], double u[])
 {
-    double x = root_guess(a, b, Fa, Fb), fa = Fa[0], fb = Fb[0];
-    int fell = 0, done;
-    for (int it = 0; it < TORUS_MAX_ITER; it++) {
-        double f1, f2, eb, xn;
-        double f = quartic(L, x, &f1, &f2, &eb);
-        if (fabs(f) <= eb)      /* in F's rounding noise: G polishes later */
-            return x;
-        xn = halley_step(x, f, f1, f2, sa, &a, &b, &fa, &fb, &fell, &done,
-                         TORUS_ROOT_STOP);
-        if (done)
-            return xn;
-        x = xn;
+    double a[RT_TORUS_MAX_HITS], b[RT_TORUS_MAX_HITS];
+    double fa[RT_TORUS_MAX_HITS], fb[RT_TORUS_MAX_HITS];
+    int fell[RT_TORUS_MAX_HITS], active[RT_TORUS_MAX_HITS], left = nj;
+    for (int k = 0; k < nj; k++) {
+        a[k] = pts[ia[k]];
+        b[k] = pts[ib[k]];
+        u[k] = root_guess(a[k], b[k], val[ia[k]], val[ib[k]]);
+        fa[k] = val[ia[k]][0];
+        fb[k] = val[ib[k]][0];
+        fell[k] = 0;
+        active[k] = 1;
     }
-    return x;
+    for (int it = 0; it < TORUS_MAX_ITER && left > 0; it++) {
+        for (int k = 0; k < nj; k++) {
+            double f1, f2, eb, f;
+            int done;
+            if (!active[k])
+                continue;
+            f = quartic(L, u[k], &f1, &f2, &eb);
+            if (fabs(f) <= eb) {  /* in F's rounding noise: G polishes later */
+                active[k] = 0;
+                left--;
+                continue;
+            }
+            u[k] = halley_step(u[k], f, f1, f2, sgn[ia[k]], &a[k], &b[k],
+                               &fa[k], &fb[k], &fell[k], &done,
+                               TORUS_ROOT_STOP);
+            if (done) {
+                active[k] = 0;
+                left--;
+            }
+        }
+    }
 }
 
 /* One Newton step on G along the original ray S + c t from t, kept only if
@@ -377,7 +406,6 @@ int rt_torus_hit(double r, const rt_ray *ray, rt_hitinfo hits[RT_TORUS_MAX_HITS]
     double len2, inv, icl, t0, e, D2, D, R, h, lo, hi, u_start;
     double A, B, C, rhoc, q0, G0;
     double pts[6], val[6][3];
-    rt_vec3 nrm;
     int sgn[6], noisy[6], np, n = 0, lo_is_start = 0;
 
     if (!(r > 0.0 && r < 1.0))
@@ -450,6 +478,18 @@ int rt_torus_hit(double r, const rt_ray *ray, rt_hitinfo hits[RT_TORUS_MAX_HITS]
     A = d.x * d.x + d.y * d.y;
     B = P0.x * d.x + P0.y * d.y;
     C = P0.x * P0.x + P0.y * P0.y;
+    {
+        /* the hole: ρ² = A u² + 2B u + C is convex in u, so when it is surely
+         * (beyond its rounding, bounded like F's) below (1 − r)² at both
+         * ends, the whole segment is in the hole, where no point of the
+         * torus (|ρ − 1| <= r) lies.  Rays through the hole stop here. */
+        double r1 = (1.0 - r) * (1.0 - r);
+        double ra = (A * lo + 2.0 * B) * lo + C, rb = (A * hi + 2.0 * B) * hi + C;
+        double ma = (A * lo * lo + C) + fabs(2.0 * B * lo) + r1;
+        double mb = (A * hi * hi + C) + fabs(2.0 * B * hi) + r1;
+        if (ra + TORUS_EVAL_ERR * ma < r1 && rb + TORUS_EVAL_ERR * mb < r1)
+            return 0;
+    }
     rhoc = sqrt(C);
     q0 = D2 + (1.0 - r) * (1.0 + r);
     /* s = F(0) = q0² − 4C, formed as G(P0)·H(P0) to avoid the cancellation */
@@ -530,36 +570,54 @@ int rt_torus_hit(double r, const rt_ray *ray, rt_hitinfo hits[RT_TORUS_MAX_HITS]
         sgn[0] = 1;
     }
 
-    /* 4. one root per sign change between consecutive non-zero points */
+    /* 4. one root per sign change between consecutive non-zero points:
+     * gather the brackets, refine them (F's together, G's one by one),
+     * then polish all and report them in order */
     {
-        int last = 0;
-        for (int i = 1; i < np && n < RT_TORUS_MAX_HITS; i++) {
-            double u, t;
+        double ju[RT_TORUS_MAX_HITS], uf[RT_TORUS_MAX_HITS], tj[RT_TORUS_MAX_HITS];
+        rt_vec3 nj[RT_TORUS_MAX_HITS];
+        int ja[RT_TORUS_MAX_HITS], jb[RT_TORUS_MAX_HITS], jg[RT_TORUS_MAX_HITS];
+        int fa[RT_TORUS_MAX_HITS], fb[RT_TORUS_MAX_HITS], fk[RT_TORUS_MAX_HITS];
+        int last = 0, nj_ = 0, nf = 0;
+        for (int i = 1; i < np && nj_ < RT_TORUS_MAX_HITS; i++) {
             if (sgn[i] == 0 || sgn[i] == sgn[last]) {
                 if (sgn[i] != 0)
                     last = i;
                 continue;
             }
-            if (noisy[last] || noisy[i])
-                u = g_refine(&L, pts[last], pts[i], sgn[last],
-                             noisy[last] ? pts[last] : pts[i]);
-            else
-                u = root_refine(&L, pts[last], pts[i], sgn[last], val[last],
-                                val[i]);
-            /* 5. polish on G along the original ray */
-            t = polish_t((t0 + u) * icl, (t0 + pts[last]) * icl,
-                         (t0 + pts[i]) * icl, S, c, r,
-                         noisy[last] || noisy[i], &nrm);
-            if (t > 0.0 && t <= DBL_MAX) {  /* |c| tiny: t may overflow */
+            ja[nj_] = last;
+            jb[nj_] = i;
+            jg[nj_] = noisy[last] || noisy[i];
+            if (jg[nj_]) {
+                ju[nj_] = g_refine(&L, pts[last], pts[i], sgn[last],
+                                   noisy[last] ? pts[last] : pts[i]);
+            } else {            /* F's brackets: the lock-step refinement */
+                fa[nf] = last;
+                fb[nf] = i;
+                fk[nf++] = nj_;
+            }
+            nj_++;
+            last = i;
+        }
+        if (nf > 0) {
+            roots_refine(&L, nf, fa, fb, pts, (const double (*)[3])val, sgn, uf);
+            for (int k = 0; k < nf; k++)
+                ju[fk[k]] = uf[k];
+        }
+        /* 5. polish on G along the original ray */
+        for (int k = 0; k < nj_; k++)
+            tj[k] = polish_t((t0 + ju[k]) * icl, (t0 + pts[ja[k]]) * icl,
+                             (t0 + pts[jb[k]]) * icl, S, c, r, jg[k], &nj[k]);
+        for (int k = 0; k < nj_; k++) {
+            if (tj[k] > 0.0 && tj[k] <= DBL_MAX) {  /* |c| tiny: t may overflow */
                 rt_hitinfo *hp = &hits[n++];
-                hp->t = t;
-                hp->is_entering = sgn[i] < 0;
+                hp->t = tj[k];
+                hp->is_entering = sgn[jb[k]] < 0;
                 hp->surface = 0;
                 hp->object = NULL;
-                hp->point = rt_ray_at(ray, t);
-                hp->normal = nrm;
+                hp->point = rt_ray_at(ray, tj[k]);
+                hp->normal = nj[k];
             }
-            last = i;
         }
     }
     return n;
