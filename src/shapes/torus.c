@@ -68,6 +68,7 @@
 typedef struct torus_line {
     double p, q, s;          /* F(u) = u⁴ + p u² + q u + s                */
     double pm, qm, sm;       /* magnitudes of p, q, s for the error bound */
+    double ebmax;            /* the error bound at max |u| on [lo, hi]    */
     rt_vec3 P0, d;
     double r;
 } torus_line;
@@ -79,15 +80,34 @@ static double tube_g(double x, double y, double z, double r)
     return (rho - 1.0) * (rho - 1.0) + (z - r) * (z + r);
 }
 
-/* F(u), F'(u), F''(u) and the rounding-error bound of F(u). */
-static double quartic(const torus_line *L, double u, double *d1, double *d2,
-                      double *eb)
+/* F(u), F'(u), F''(u). */
+static double quartic(const torus_line *L, double u, double *d1, double *d2)
 {
     double u2 = u * u;
     *d1 = (4.0 * u2 + 2.0 * L->p) * u + L->q;
     *d2 = 12.0 * u2 + 2.0 * L->p;
-    *eb = TORUS_EVAL_ERR * ((u2 + L->pm) * u2 + (L->qm * fabs(u) + L->sm));
     return (u2 + L->p) * u2 + (L->q * u + L->s);
+}
+
+/* The rounding-error bound of F(u); it grows with |u|. */
+static double quartic_err(const torus_line *L, double u)
+{
+    double u2 = u * u;
+    return TORUS_EVAL_ERR * ((u2 + L->pm) * u2 + (L->qm * fabs(u) + L->sm));
+}
+
+/* +1 / −1 when the computed F(u) = f is surely positive / negative (beyond
+ * its error bound), 0 inside its noise.  The bound at the far end of
+ * [lo, hi], ebmax, decides most calls without evaluating the bound at u. */
+static int f_sign(const torus_line *L, double f, double u)
+{
+    double eb;
+    if (f > L->ebmax)
+        return 1;
+    if (f < -L->ebmax)
+        return -1;
+    eb = quartic_err(L, u);
+    return f > eb ? 1 : f < -eb ? -1 : 0;
 }
 
 /* The fallback when the Halley/Newton iterate `xn` left the bracket [a, b]
@@ -224,12 +244,14 @@ static double crit_refine(const torus_line *L, double a, double b, int sa,
         double f = (4.0 * x2 + 2.0 * L->p) * x + L->q;
         double f1 = 12.0 * x2 + 2.0 * L->p;
         double f2 = 24.0 * x;
-        double xn, d1, d2, eb, fv = quartic(L, x, &d1, &d2, &eb);
+        double xn, d1, d2, fv = quartic(L, x, &d1, &d2);
+        int sg;
         if (f == 0.0)
             return x;
         /* F surely on the far side of zero from the piece's ends: x already
          * separates the piece's two roots (F is convex or concave on it) */
-        if (convex ? fv < -eb : fv > eb) {
+        sg = f_sign(L, fv, x);
+        if (convex ? sg < 0 : sg > 0) {
             fx[0] = fv;
             fx[1] = d1;
             fx[2] = d2;
@@ -250,13 +272,13 @@ static double crit_refine(const torus_line *L, double a, double b, int sa,
  * and G decided. */
 static int sign_at(const torus_line *L, double u, double f[3], int *noisy)
 {
-    double eb, g;
-    f[0] = quartic(L, u, &f[1], &f[2], &eb);
-    *noisy = !(fabs(f[0]) > eb);
-    if (f[0] > eb)
-        return 1;
-    if (f[0] < -eb)
-        return -1;
+    double g;
+    int sg;
+    f[0] = quartic(L, u, &f[1], &f[2]);
+    sg = f_sign(L, f[0], u);
+    *noisy = sg == 0;
+    if (sg != 0)
+        return sg;
     g = tube_g(L->P0.x + L->d.x * u, L->P0.y + L->d.y * u,
                L->P0.z + L->d.z * u, L->r);
     return g > 0 ? 1 : g < 0 ? -1 : 0;
@@ -346,12 +368,12 @@ static void roots_refine(const torus_line *L, int nj, const int ia[],
     }
     for (int it = 0; it < TORUS_MAX_ITER && left > 0; it++) {
         for (int k = 0; k < nj; k++) {
-            double f1, f2, eb, f;
+            double f1, f2, f;
             int done;
             if (!active[k])
                 continue;
-            f = quartic(L, u[k], &f1, &f2, &eb);
-            if (fabs(f) <= eb) {  /* in F's rounding noise: G polishes later */
+            f = quartic(L, u[k], &f1, &f2);
+            if (f_sign(L, f, u[k]) == 0) {  /* in F's noise: G polishes later */
                 active[k] = 0;
                 left--;
                 continue;
@@ -507,6 +529,7 @@ int rt_torus_hit(double r, const rt_ray *ray, rt_hitinfo hits[RT_TORUS_MAX_HITS]
     L.P0 = P0;
     L.d = d;
     L.r = r;
+    L.ebmax = quartic_err(&L, -lo > hi ? lo : hi);
 
     /* 3a. critical points of F: roots of F' between the roots of F'' */
     np = 0;
@@ -550,12 +573,11 @@ int rt_torus_hit(double r, const rt_ray *ray, rt_hitinfo hits[RT_TORUS_MAX_HITS]
         if (sgn[i] == 0)        /* not already known from the search */
             sgn[i] = sign_at(&L, pts[i], val[i], &noisy[i]);
     {
-        double eb;
-        val[0][0] = quartic(&L, pts[0], &val[0][1], &val[0][2], &eb);
-        noisy[0] = !(fabs(val[0][0]) > eb);
+        val[0][0] = quartic(&L, pts[0], &val[0][1], &val[0][2]);
+        noisy[0] = f_sign(&L, val[0][0], pts[0]) == 0;
         val[np - 1][0] = quartic(&L, pts[np - 1], &val[np - 1][1],
-                                 &val[np - 1][2], &eb);
-        noisy[np - 1] = !(fabs(val[np - 1][0]) > eb);
+                                 &val[np - 1][2]);
+        noisy[np - 1] = f_sign(&L, val[np - 1][0], pts[np - 1]) == 0;
     }
     sgn[np - 1] = 1;
     if (lo_is_start) {
