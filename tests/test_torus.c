@@ -187,6 +187,54 @@ static void torus_vertical_grazing_ray_outside_misses(void **state)
         }
 }
 
+static void torus_vertical_grazing_ray_at_inner_wall_hits_twice(void **state)
+{
+    /* x = 1 − r + r 10^-e: just inside the tube at its hole side (the hole
+     * cull must keep these); z = ±sqrt(r² − b²), b = x − 1 */
+    (void)state;
+    for (int i = 0; i < NRADII; i++)
+        for (int e = 1; e <= 12; e++) {
+            double r = RADII[i];
+            double sx = 1 - r * (1 - pow(10.0, -e));
+            long double b = (long double)sx - 1;        /* exact */
+            long double z = sqrtl(((long double)r - b) * ((long double)r + b));
+            double tol = fmax(T_TOL, 64 * DBL_EPSILON / sqrt(pow(10.0, -e)));
+            for (int k = 0; k < NSCALES; k++) {
+                double sc = SCALES[k];
+                rt_ray ray = rt_ray_make(rt_vec3_make(sx, 0, -3), rt_vec3_make(0, 0, sc));
+                rt_hitinfo h[4];
+                int n = rt_torus_hit(r, &ray, h);
+                if (z == 0)
+                    continue;
+                assert_int_equal(n, 2);
+                check_hits(r, &ray, h, n);
+                check_t(h[0].t, (-z + 3) / (long double)sc, tol);
+                check_t(h[1].t, (z + 3) / (long double)sc, tol);
+            }
+        }
+}
+
+static void torus_steep_rays_through_hole_miss(void **state)
+{
+    /* tilted rays crossing the slab |z| <= r inside the hole (ρ < 1 − r all
+     * the way), from both sides and at every direction scale: no hits */
+    (void)state;
+    for (int i = 0; i < NRADII; i++)
+        for (int j = 0; j < 16; j++) {
+            double r = RADII[i], phi = 0.4 * j;
+            double rho0 = (1 - r) * (j % 4 == 0 ? 0.0 : 1.0 - pow(10.0, -(j % 4 + 1)));
+            rt_vec3 P = rt_vec3_make(rho0 * cos(phi), rho0 * sin(phi), 0);
+            /* lateral drift over the slab well below the gap to the wall */
+            rt_vec3 dir = rt_vec3_make(-1e-3 * (1 - r) * cos(phi), -1e-3 * (1 - r) * sin(phi), 1);
+            for (int k = 0; k < NSCALES; k++) {
+                rt_hitinfo h[4];
+                rt_vec3 c = rt_vec3_scale(dir, (j & 1 ? -1 : 1) * SCALES[k]);
+                rt_ray ray = rt_ray_make(rt_vec3_add_scaled(P, c, -3 / SCALES[k]), c);
+                assert_int_equal(rt_torus_hit(r, &ray, h), 0);
+            }
+        }
+}
+
 static void torus_ray_starting_in_tube_exits_once(void **state)
 {
     (void)state;
@@ -393,6 +441,8 @@ int main(void)
         cmocka_unit_test(torus_ray_through_centre_crosses_hole_only),
         cmocka_unit_test(torus_vertical_grazing_ray_inside_hits_twice),
         cmocka_unit_test(torus_vertical_grazing_ray_outside_misses),
+        cmocka_unit_test(torus_vertical_grazing_ray_at_inner_wall_hits_twice),
+        cmocka_unit_test(torus_steep_rays_through_hole_miss),
         cmocka_unit_test(torus_ray_starting_in_tube_exits_once),
         cmocka_unit_test(torus_ray_tangent_to_top_circle_touches_or_misses),
         cmocka_unit_test(torus_ray_dipping_below_top_circle_hits_twice),
