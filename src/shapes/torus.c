@@ -8,7 +8,9 @@
  *     With u = τ − τ0 the quartic is *depressed*, because P0 ⟂ d:
  *         F(u) = u⁴ + p u² + q u + s,   |u| <= 1 + r inside the bounding sphere.
  *  2. Cull: the bounding sphere |p| <= 1 + r, the slab |z| <= r and t > 0
- *     give the only u-interval [lo, hi] where a root can lie.
+ *     give the only u-interval [lo, hi] where a root can lie; a segment
+ *     that stays inside the hole (ρ < 1 − r at both ends; ρ² is convex in
+ *     u) has none.
  *  3. Isolate (Yuksel, HPG 2022): the roots of F'' (closed form, ±sqrt(−p/6))
  *     split [lo, hi] into pieces where F' is monotonic; F' has at most one
  *     root per piece (safeguarded Newton).  The critical points of F split
@@ -22,9 +24,12 @@
  *     but is accurate to ~r·ulp instead of ~ulp: it decides near-tangent rays
  *     on thin tori, where F's value drowns in its own rounding.
  *  5. Refine each bracketed root by safeguarded Halley on F (first guess: the
- *     local quadratic or pure-quartic model at a bracket end), then polish it by
- *     one Newton step on G along the *original* ray S + c t (G's zero is
- *     accurate in position to ~ulp for every r; F's only to ~ulp / r).
+ *     local quadratic or pure-quartic model at a bracket end; the brackets
+ *     iterated in lock-step so that their chains overlap), or, when a bracket
+ *     end is in F's noise, by Newton on G from G's own quadratic model; then
+ *     polish it by one Newton step on G along the *original* ray S + c t
+ *     (G's zero is accurate in position to ~ulp for every r; F's only to
+ *     ~ulp / r), in long double for the near-tangent (noisy) brackets.
  *
  * Only sign changes are reported, so the hits alternate entering/exiting by
  * construction, starting from whether S is inside the tube.
@@ -41,11 +46,11 @@
  * root lying on an interval end.  Beyond the exact ends F > 0, so widening
  * can add no root and the ends keep the sign "outside". */
 #define TORUS_SLACK (16.0 * DBL_EPSILON)
-/* Halley's iteration (on F' and on F) converges cubically: once a step is
- * below this, the next iterate is accurate to ~C·step³ (far below an ulp)
- * and is returned without another evaluation.  The last bits of a root come
- * from the polish on G in any case; a critical point needs far less than
- * full precision (an error δ changes G there by only ~δ²). */
+/* Halley's iteration on F' converges cubically: once a step is below this,
+ * the next iterate is accurate to ~C·step³ and is returned without another
+ * evaluation.  A critical point needs far less than full precision (an
+ * error δ changes G there by only ~δ²); looser values (1e-2) lose
+ * near-tangent roots on the oracle data. */
 #define TORUS_STEP_STOP 1e-9
 /* The same rule for the Halley iteration on a root of F, which is followed
  * by the Newton polish on G: after a step below this the iterate is within
@@ -53,7 +58,8 @@
  * the oracle data, 1e-4 already moves the last bit of some medians. */
 #define TORUS_ROOT_STOP 1e-5
 /* Steps below this (a few ulps of |u| <= 2) end the iteration on G (used
- * near tangency, where convergence may be only linear). */
+ * near tangency, where convergence may be only linear); also how far inside
+ * its bracket a root found at a bracket end is placed. */
 #define TORUS_STEP_TOL (4.0 * DBL_EPSILON)
 /* Rounding-error bound of F(u) evaluated by Horner from rounded
  * coefficients, per unit of the sum of the magnitudes of its terms: eight
