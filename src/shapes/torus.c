@@ -29,7 +29,8 @@
  *     end is in F's noise, by Newton on G from G's own quadratic model; then
  *     polish it by one Newton step on G along the *original* ray S + c t
  *     (G's zero is accurate in position to ~ulp for every r; F's only to
- *     ~ulp / r), in long double for the near-tangent (noisy) brackets.
+ *     ~ulp / r), G evaluated in long double, a second step when the first
+ *     was not yet small (near-tangent roots).
  *
  * Only sign changes are reported, so the hits alternate entering/exiting by
  * construction, starting from whether S is inside the tube.
@@ -54,9 +55,9 @@
 #define TORUS_STEP_STOP 1e-9
 /* The same rule for the Halley iteration on a root of F, which is followed
  * by the Newton polish on G: after a step below this the iterate is within
- * ~C·step³ (≲ 1e-15 C) of the root and the polish squares that; measured on
- * the oracle data, 1e-4 already moves the last bit of some medians. */
-#define TORUS_ROOT_STOP 1e-5
+ * ~C·step³ (≲ 1e-12 C) of the root and the polish squares that.  Measured
+ * on the oracle data: 1e-3 gives the same results, 1e-2 loses accuracy. */
+#define TORUS_ROOT_STOP 1e-4
 /* Steps below this (a few ulps of |u| <= 2) end the iteration on G (used
  * near tangency, where convergence may be only linear); also how far inside
  * its bracket a root found at a bracket end is placed. */
@@ -68,6 +69,27 @@
 /* Backstop on the iterations.  Every other step at worst bisects: 2 × 54
  * bisections shrink a bracket of length <= 4 below TORUS_STEP_TOL. */
 #define TORUS_MAX_ITER 110
+/* The Newton polish on G (step 5) is repeated while its step exceeds this,
+ * relative to t: after a smaller step the next one (quadratic convergence)
+ * would be far below an ulp of t.  Measured: 1e-8 leaves some
+ * ill-conditioned roots (top, scale) a few ulps off. */
+#define TORUS_POLISH_TOL 1e-10
+/* At most this many polish steps: a second one only follows a start that
+ * was not yet that close (near-tangent roots); more change nothing on the
+ * oracle data. */
+#define TORUS_POLISH_ITER 2
+
+/* The extended type of the polish: x87 extended (11 more bits, at hardware
+ * speed) where long double is that; else double (binary128 long double is
+ * software-emulated, far too slow here; a long double equal to double
+ * gains nothing). */
+#if LDBL_MANT_DIG == 64
+typedef long double torus_ext;
+#define TORUS_SQRT_EXT sqrtl
+#else
+typedef double torus_ext;
+#define TORUS_SQRT_EXT sqrt
+#endif
 
 /* The depressed quartic in u and what is needed to evaluate G on the same
  * line P0 + d u. */
@@ -395,35 +417,41 @@ static void roots_refine(const torus_line *L, int nj, const int ia[],
     }
 }
 
-/* One Newton step on G along the original ray S + c t from t, kept only if
+/* Newton on G along the original ray S + c t from t, each step kept only if
  * it stays inside the bracket [ta, tb]: ~1 ulp of position for every r (the
  * expanded quartic only gives ~ulp / r) and full relative accuracy of small
- * t.  `extended`: the root came from a bracket with an end in F's noise
- * (near-tangent); there G's own double rounding along the ray (~r·ulp)
- * moves the ill-conditioned root by many ulps, so the step is taken in long
- * double (11 more bits on x87; no worse than double elsewhere).  *nrm: the
- * outward normal ρ ∇G/2 = ((ρ − 1) x, (ρ − 1) y, ρ z) at the point before
- * the (sub-ulp-of-r) step. */
+ * t.  G itself is evaluated in torus_ext (x87: 11 more bits): in double
+ * its own rounding along the ray (~r·ulp at a point ~ulp off) moves a
+ * root by up to ~ulp / cos(angle of incidence), many ulps on grazing and
+ * small-t roots; the step size G'/ρ (no cancellation) stays in double.
+ * *nrm: the outward normal ρ ∇G/2 = ((ρ − 1) x, (ρ − 1) y, ρ z) at the
+ * point before the (sub-ulp-of-r) steps. */
 static double polish_t(double t, double ta, double tb, rt_vec3 S, rt_vec3 c,
-                       double r, int extended, rt_vec3 *nrm)
+                       double r, rt_vec3 *nrm)
 {
     double x = S.x + c.x * t, y = S.y + c.y * t, z = S.z + c.z * t;
     double rho = sqrt(x * x + y * y);   /* > 0: the axis is far from the tube */
     double k = rho - 1.0;
-    /* G' ρ / 2, so that the step G / G' takes one division */
-    double dgr = k * (x * c.x + y * c.y) + rho * z * c.z;
-    double tn, w = 0.5 * rho / dgr;
     *nrm = rt_vec3_make(k * x, k * y, rho * z);
-    if (extended) {
-        long double lx = S.x + (long double)c.x * t;
-        long double ly = S.y + (long double)c.y * t;
-        long double lz = S.z + (long double)c.z * t;
-        long double lk = sqrtl(lx * lx + ly * ly) - 1.0L;
-        tn = (double)(t - (lk * lk + (lz - r) * (lz + r)) * w);
-    } else {
-        tn = t - (k * k + (z - r) * (z + r)) * w;
+    for (int it = 0;; it++) {
+        /* G' ρ / 2, so that the step G / G' takes one division */
+        double dgr = k * (x * c.x + y * c.y) + rho * z * c.z;
+        torus_ext lx = S.x + (torus_ext)c.x * t;
+        torus_ext ly = S.y + (torus_ext)c.y * t;
+        torus_ext lz = S.z + (torus_ext)c.z * t;
+        torus_ext lk = TORUS_SQRT_EXT(lx * lx + ly * ly) - 1;
+        double tn = (double)(t - (lk * lk + (lz - r) * (lz + r)) * (0.5 * rho / dgr));
+        if (!(tn >= ta && tn <= tb))
+            return t;
+        if (fabs(tn - t) <= TORUS_POLISH_TOL * fabs(t) || it + 1 >= TORUS_POLISH_ITER)
+            return tn;
+        t = tn;
+        x = S.x + c.x * t;
+        y = S.y + c.y * t;
+        z = S.z + c.z * t;
+        rho = sqrt(x * x + y * y);
+        k = rho - 1.0;
     }
-    return tn >= ta && tn <= tb ? tn : t;
 }
 
 int rt_torus_hit(double r, const rt_ray *ray, rt_hitinfo hits[RT_TORUS_MAX_HITS])
@@ -431,7 +459,7 @@ int rt_torus_hit(double r, const rt_ray *ray, rt_hitinfo hits[RT_TORUS_MAX_HITS]
     const rt_vec3 S = ray->start, c = ray->dir;
     torus_line L;
     rt_vec3 d, P0;
-    double len2, inv, icl, t0, e, D2, D, R, h, lo, hi, u_start;
+    double len2, inv, icl, t0, e, D2, R, h, lo, hi, u_start;
     double A, B, C, rhoc, q0, G0;
     double pts[6], val[6][3];
     int sgn[6], noisy[6], np, n = 0, lo_is_start = 0;
@@ -476,11 +504,13 @@ int rt_torus_hit(double r, const rt_ray *ray, rt_hitinfo hits[RT_TORUS_MAX_HITS]
 
     /* 2. culling: bounding sphere, t > 0, slab */
     D2 = rt_vec3_dot(P0, P0);
-    D = sqrt(D2);
     R = 1.0 + r;
-    if (D > R + TORUS_SLACK)
+    if (D2 > (R + TORUS_SLACK) * (R + TORUS_SLACK))
         return 0;
-    h = (R - D) * (R + D);
+    /* R² − D2: the error class of (R − D)(R + D) (the roundings of R and D2;
+     * Sterbenz makes the difference exact near tangency) without the square
+     * root D on the chain */
+    h = R * R - D2;
     h = (h > 0.0 ? sqrt(h) : 0.0) + TORUS_SLACK;
     lo = -h;
     hi = h;
@@ -604,7 +634,7 @@ int rt_torus_hit(double r, const rt_ray *ray, rt_hitinfo hits[RT_TORUS_MAX_HITS]
     {
         double ju[RT_TORUS_MAX_HITS], uf[RT_TORUS_MAX_HITS], tj[RT_TORUS_MAX_HITS];
         rt_vec3 nj[RT_TORUS_MAX_HITS];
-        int ja[RT_TORUS_MAX_HITS], jb[RT_TORUS_MAX_HITS], jg[RT_TORUS_MAX_HITS];
+        int ja[RT_TORUS_MAX_HITS], jb[RT_TORUS_MAX_HITS];
         int fa[RT_TORUS_MAX_HITS], fb[RT_TORUS_MAX_HITS], fk[RT_TORUS_MAX_HITS];
         int last = 0, nj_ = 0, nf = 0;
         for (int i = 1; i < np && nj_ < RT_TORUS_MAX_HITS; i++) {
@@ -615,8 +645,7 @@ int rt_torus_hit(double r, const rt_ray *ray, rt_hitinfo hits[RT_TORUS_MAX_HITS]
             }
             ja[nj_] = last;
             jb[nj_] = i;
-            jg[nj_] = noisy[last] || noisy[i];
-            if (jg[nj_]) {
+            if (noisy[last] || noisy[i]) {
                 ju[nj_] = g_refine(&L, pts[last], pts[i], sgn[last],
                                    noisy[last] ? pts[last] : pts[i]);
             } else {            /* F's brackets: the lock-step refinement */
@@ -635,7 +664,7 @@ int rt_torus_hit(double r, const rt_ray *ray, rt_hitinfo hits[RT_TORUS_MAX_HITS]
         /* 5. polish on G along the original ray */
         for (int k = 0; k < nj_; k++)
             tj[k] = polish_t((t0 + ju[k]) * icl, (t0 + pts[ja[k]]) * icl,
-                             (t0 + pts[jb[k]]) * icl, S, c, r, jg[k], &nj[k]);
+                             (t0 + pts[jb[k]]) * icl, S, c, r, &nj[k]);
         for (int k = 0; k < nj_; k++) {
             if (tj[k] > 0.0 && tj[k] <= DBL_MAX) {  /* |c| tiny: t may overflow */
                 rt_hitinfo *hp = &hits[n++];
