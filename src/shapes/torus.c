@@ -8,7 +8,9 @@
  *     With u = τ − τ0 the quartic is *depressed*, because P0 ⟂ d:
  *         F(u) = u⁴ + p u² + q u + s,   |u| <= 1 + r inside the bounding sphere.
  *  2. Cull: the bounding sphere |p| <= 1 + r, the slab |z| <= r and t > 0
- *     give the only u-interval [lo, hi] where a root can lie.
+ *     give the only u-interval [lo, hi] where a root can lie; a segment
+ *     that stays inside the hole (ρ < 1 − r at both ends; ρ² is convex in
+ *     u) has none.
  *  3. Isolate (Yuksel, HPG 2022): the roots of F'' (closed form, ±sqrt(−p/6))
  *     split [lo, hi] into pieces where F' is monotonic; F' has at most one
  *     root per piece (safeguarded Newton).  The critical points of F split
@@ -22,9 +24,13 @@
  *     but is accurate to ~r·ulp instead of ~ulp: it decides near-tangent rays
  *     on thin tori, where F's value drowns in its own rounding.
  *  5. Refine each bracketed root by safeguarded Halley on F (first guess: the
- *     local quadratic or pure-quartic model at a bracket end), then polish it by
- *     one Newton step on G along the *original* ray S + c t (G's zero is
- *     accurate in position to ~ulp for every r; F's only to ~ulp / r).
+ *     local quadratic or pure-quartic model at a bracket end; the brackets
+ *     iterated in lock-step so that their chains overlap), or, when a bracket
+ *     end is in F's noise, by Newton on G from G's own quadratic model; then
+ *     polish it by one Newton step on G along the *original* ray S + c t
+ *     (G's zero is accurate in position to ~ulp for every r; F's only to
+ *     ~ulp / r), G evaluated in long double, a second step when the first
+ *     was not yet small (near-tangent roots).
  *
  * Only sign changes are reported, so the hits alternate entering/exiting by
  * construction, starting from whether S is inside the tube.
@@ -41,14 +47,20 @@
  * root lying on an interval end.  Beyond the exact ends F > 0, so widening
  * can add no root and the ends keep the sign "outside". */
 #define TORUS_SLACK (16.0 * DBL_EPSILON)
-/* Halley's iteration (on F' and on F) converges cubically: once a step is
- * below this, the next iterate is accurate to ~C·step³ (far below an ulp)
- * and is returned without another evaluation.  The last bits of a root come
- * from the polish on G in any case; a critical point needs far less than
- * full precision (an error δ changes G there by only ~δ²). */
+/* Halley's iteration on F' converges cubically: once a step is below this,
+ * the next iterate is accurate to ~C·step³ and is returned without another
+ * evaluation.  A critical point needs far less than full precision (an
+ * error δ changes G there by only ~δ²); looser values (1e-2) lose
+ * near-tangent roots on the oracle data. */
 #define TORUS_STEP_STOP 1e-9
+/* The same rule for the Halley iteration on a root of F, which is followed
+ * by the Newton polish on G: after a step below this the iterate is within
+ * ~C·step³ (≲ 1e-12 C) of the root and the polish squares that.  Measured
+ * on the oracle data: 1e-3 gives the same results, 1e-2 loses accuracy. */
+#define TORUS_ROOT_STOP 1e-4
 /* Steps below this (a few ulps of |u| <= 2) end the iteration on G (used
- * near tangency, where convergence may be only linear). */
+ * near tangency, where convergence may be only linear); also how far inside
+ * its bracket a root found at a bracket end is placed. */
 #define TORUS_STEP_TOL (4.0 * DBL_EPSILON)
 /* Rounding-error bound of F(u) evaluated by Horner from rounded
  * coefficients, per unit of the sum of the magnitudes of its terms: eight
@@ -57,12 +69,34 @@
 /* Backstop on the iterations.  Every other step at worst bisects: 2 × 54
  * bisections shrink a bracket of length <= 4 below TORUS_STEP_TOL. */
 #define TORUS_MAX_ITER 110
+/* The Newton polish on G (step 5) is repeated while its step exceeds this,
+ * relative to t: after a smaller step the next one (quadratic convergence)
+ * would be far below an ulp of t.  Measured: 1e-8 leaves some
+ * ill-conditioned roots (top, scale) a few ulps off. */
+#define TORUS_POLISH_TOL 1e-10
+/* At most this many polish steps: a second one only follows a start that
+ * was not yet that close (near-tangent roots); more change nothing on the
+ * oracle data. */
+#define TORUS_POLISH_ITER 2
+
+/* The extended type of the polish: x87 extended (11 more bits, at hardware
+ * speed) where long double is that; else double (binary128 long double is
+ * software-emulated, far too slow here; a long double equal to double
+ * gains nothing). */
+#if LDBL_MANT_DIG == 64
+typedef long double torus_ext;
+#define TORUS_SQRT_EXT sqrtl
+#else
+typedef double torus_ext;
+#define TORUS_SQRT_EXT sqrt
+#endif
 
 /* The depressed quartic in u and what is needed to evaluate G on the same
  * line P0 + d u. */
 typedef struct torus_line {
     double p, q, s;          /* F(u) = u⁴ + p u² + q u + s                */
     double pm, qm, sm;       /* magnitudes of p, q, s for the error bound */
+    double ebmax;            /* the error bound at max |u| on [lo, hi]    */
     rt_vec3 P0, d;
     double r;
 } torus_line;
@@ -74,15 +108,34 @@ static double tube_g(double x, double y, double z, double r)
     return (rho - 1.0) * (rho - 1.0) + (z - r) * (z + r);
 }
 
-/* F(u), F'(u), F''(u) and the rounding-error bound of F(u). */
-static double quartic(const torus_line *L, double u, double *d1, double *d2,
-                      double *eb)
+/* F(u), F'(u), F''(u). */
+static double quartic(const torus_line *L, double u, double *d1, double *d2)
 {
     double u2 = u * u;
     *d1 = (4.0 * u2 + 2.0 * L->p) * u + L->q;
     *d2 = 12.0 * u2 + 2.0 * L->p;
-    *eb = TORUS_EVAL_ERR * ((u2 + L->pm) * u2 + (L->qm * fabs(u) + L->sm));
     return (u2 + L->p) * u2 + (L->q * u + L->s);
+}
+
+/* The rounding-error bound of F(u); it grows with |u|. */
+static double quartic_err(const torus_line *L, double u)
+{
+    double u2 = u * u;
+    return TORUS_EVAL_ERR * ((u2 + L->pm) * u2 + (L->qm * fabs(u) + L->sm));
+}
+
+/* +1 / −1 when the computed F(u) = f is surely positive / negative (beyond
+ * its error bound), 0 inside its noise.  The bound at the far end of
+ * [lo, hi], ebmax, decides most calls without evaluating the bound at u. */
+static int f_sign(const torus_line *L, double f, double u)
+{
+    double eb;
+    if (f > L->ebmax)
+        return 1;
+    if (f < -L->ebmax)
+        return -1;
+    eb = quartic_err(L, u);
+    return f > eb ? 1 : f < -eb ? -1 : 0;
 }
 
 /* The fallback when the Halley/Newton iterate `xn` left the bracket [a, b]
@@ -131,36 +184,47 @@ static double first_guess(double a, double b, double fa, double fb,
     return x;
 }
 
-/* First guess for the root of F in [a, b] (F of sign sa at a, −sa at b):
- * the nearest root, on the bracket's side, of the local quadratic model
- * F(e) + F'(e) h + F''(e) h² / 2 at the end e with the smaller |F| (both
- * ends are usually critical points or near them; the model is excellent on
- * thin tori, where F ≈ 4 G is nearly quadratic across the tube) or of the
- * model F(e) + h⁴, whichever is nearer; regula falsi, then the midpoint,
- * when neither has a root inside. */
-static double root_guess(double a, double b, const double fa[3],
-                         const double fb[3])
+/* The root, on the side dir (+1: x > e, −1: x < e), of the local models of
+ * a function with values fe[] = f, f', f'' at e: the nearest root of the
+ * quadratic model f + f' h + f'' h² / 2, or of the pure quartic model f + h⁴
+ * (4th-order contact, e.g. a ray tangent to the top circle, where the
+ * quadratic one fails) when that is nearer or the quadratic one is not in
+ * (a, b).  Possibly outside (a, b): the caller checks. */
+static double model_root(double e, double dir, const double fe[3], double a,
+                         double b)
 {
-    int from_a = fabs(fa[0]) <= fabs(fb[0]);
-    const double *fe = from_a ? fa : fb;
-    double e = from_a ? a : b, dir = from_a ? 1.0 : -1.0, x = a - 1.0;
+    double x = e - dir;
     double disc = fe[1] * fe[1] - 2.0 * fe[0] * fe[2];
     if (disc >= 0.0) {
+        /* the two roots h2 = 2f / w (the smaller) and h1 = w / f'': h2 when
+         * it is on the side dir, else h1 (one division on the common path) */
         double w = -(fe[1] + copysign(sqrt(disc), fe[1]));
-        double h1 = w / fe[2], h2 = 2.0 * fe[0] / w;   /* the two roots */
-        double h = h1 * dir > 0.0 ? h1 : h2;
-        if (h2 * dir > 0.0 && fabs(h2) < fabs(h))
-            h = h2;
+        double h = 2.0 * fe[0] / w;
+        if (!(h * dir > 0.0)) {
+            double h1 = w / fe[2];
+            if (h1 * dir > 0.0)
+                h = h1;
+        }
         x = e + h;
     }
     if (fe[0] < 0.0) {
-        /* the pure quartic model F(e) + h⁴ (4th-order contact, e.g. a ray
-         * tangent to the top circle, where the quadratic one fails): the
-         * nearer of the two guesses */
         double h4 = sqrt(sqrt(-fe[0]));
         if (!(x > a && x < b) || h4 < fabs(x - e))
             x = e + dir * h4;
     }
+    return x;
+}
+
+/* First guess for the root of F in [a, b] (F of sign sa at a, −sa at b):
+ * the model root (above) at the end with the smaller |F| (both ends are
+ * usually critical points or near them; the quadratic model is excellent on
+ * thin tori, where F ≈ 4 G is nearly quadratic across the tube); regula
+ * falsi, then the midpoint, when it is not inside. */
+static double root_guess(double a, double b, const double fa[3],
+                         const double fb[3])
+{
+    int from_a = fabs(fa[0]) <= fabs(fb[0]);
+    double x = from_a ? model_root(a, 1.0, fa, a, b) : model_root(b, -1.0, fb, a, b);
     if (!(x > a && x < b))
         x = a + (b - a) * (fa[0] / (fa[0] - fb[0]));
     if (!(x > a && x < b))
@@ -177,37 +241,53 @@ static double root_guess(double a, double b, const double fa[3],
  * to the root).  The one home of that rule, for critical points and roots. */
 static double halley_step(double x, double f, double f1, double f2, int sa,
                           double *a, double *b, double *fa, double *fb,
-                          int *fell, int *done)
+                          int *fell, int *done, double stop)
 {
     double xh, xn;
-    if ((f > 0) == (sa > 0)) { *a = x; *fa = f; } else { *b = x; *fb = f; }
+    int to_a = (f > 0) == (sa > 0);     /* selects, not branches: unpredictable */
+    *a = to_a ? x : *a;
+    *fa = to_a ? f : *fa;
+    *b = to_a ? *b : x;
+    *fb = to_a ? *fb : f;
     xh = x - 2.0 * f * f1 / (2.0 * f1 * f1 - f * f2);
     xn = fallback_iterate(xh, *a, *b, *fa, *fb, fell);
-    *done = xn == xh && fabs(xn - x) <= TORUS_STEP_STOP && fabs(f * f2) <= f1 * f1;
+    *done = (xn == xh) & (fabs(xn - x) <= stop) & (fabs(f * f2) <= f1 * f1);
     return xn;
 }
 
 /* A root of F'(u) = 4u³ + 2pu + q in [a, b], F' of sign sa at a; fa, fb the
- * values of F' there; crit_a/b: the end is a root of F''.  Halley. */
+ * values of F' there; crit_a/b: the end is a root of F''.  Halley.  When the
+ * search stops early at a point where F is surely beyond zero, F, F', F'' there
+ * go to fx[] and *sgn gets the torus function's sign (else *sgn = 0: the
+ * caller evaluates). */
 static double crit_refine(const torus_line *L, double a, double b, int sa,
                           double fa, double fb, int crit_a, int crit_b,
-                          int convex)
+                          int convex, double fx[3], int *sgn)
 {
     double x = first_guess(a, b, fa, fb, 24.0 * a, 24.0 * b, crit_a, crit_b);
     int fell = 0, done;
+    *sgn = 0;
     for (int it = 0; it < TORUS_MAX_ITER; it++) {
         double x2 = x * x;
         double f = (4.0 * x2 + 2.0 * L->p) * x + L->q;
         double f1 = 12.0 * x2 + 2.0 * L->p;
         double f2 = 24.0 * x;
-        double xn, d1, d2, eb, fv = quartic(L, x, &d1, &d2, &eb);
+        double xn, d1, d2, fv = quartic(L, x, &d1, &d2);
+        int sg;
         if (f == 0.0)
             return x;
         /* F surely on the far side of zero from the piece's ends: x already
          * separates the piece's two roots (F is convex or concave on it) */
-        if (convex ? fv < -eb : fv > eb)
+        sg = f_sign(L, fv, x);
+        if (convex ? sg < 0 : sg > 0) {
+            fx[0] = fv;
+            fx[1] = d1;
+            fx[2] = d2;
+            *sgn = convex ? -1 : 1;
             return x;
-        xn = halley_step(x, f, f1, f2, sa, &a, &b, &fa, &fb, &fell, &done);
+        }
+        xn = halley_step(x, f, f1, f2, sa, &a, &b, &fa, &fb, &fell, &done,
+                         TORUS_STEP_STOP);
         if (done)
             return xn;
         x = xn;
@@ -220,33 +300,61 @@ static double crit_refine(const torus_line *L, double a, double b, int sa,
  * and G decided. */
 static int sign_at(const torus_line *L, double u, double f[3], int *noisy)
 {
-    double eb, g;
-    f[0] = quartic(L, u, &f[1], &f[2], &eb);
-    *noisy = !(fabs(f[0]) > eb);
-    if (f[0] > eb)
-        return 1;
-    if (f[0] < -eb)
-        return -1;
+    double g;
+    int sg;
+    f[0] = quartic(L, u, &f[1], &f[2]);
+    sg = f_sign(L, f[0], u);
+    *noisy = sg == 0;
+    if (sg != 0)
+        return sg;
     g = tube_g(L->P0.x + L->d.x * u, L->P0.y + L->d.y * u,
                L->P0.z + L->d.z * u, L->r);
     return g > 0 ? 1 : g < 0 ? -1 : 0;
 }
 
+/* G and its first two derivatives along P0 + d u at u = x. */
+static double tube_g_d(const torus_line *L, double x, double *g1, double *g2)
+{
+    double px = L->P0.x + L->d.x * x, py = L->P0.y + L->d.y * x;
+    double pz = L->P0.z + L->d.z * x;
+    double rho = sqrt(px * px + py * py), irho = 1.0 / rho;
+    double rp = (px * L->d.x + py * L->d.y) * irho;        /* ρ'(u) */
+    double A = L->d.x * L->d.x + L->d.y * L->d.y;
+    *g1 = 2.0 * ((rho - 1.0) * rp + pz * L->d.z);
+    *g2 = 2.0 * (rp * rp + (rho - 1.0) * (A - rp * rp) * irho + L->d.z * L->d.z);
+    return (rho - 1.0) * (rho - 1.0) + (pz - L->r) * (pz + L->r);
+}
+
 /* The root of G(P0 + d u) in [a, b], G of sign sa at a: safeguarded Newton
  * on the accurate tube function, for brackets with an end where F is lost
  * in its rounding noise (near-tangent rays, roots next to a culling end).
- * Starts from the end `start`, next to which the root is expected. */
+ * Starts from the end `start`, next to which the root is expected, with the
+ * root of G's local quadratic model there (that end is usually a critical
+ * point of F, where G' ~ 0 and a plain Newton step would be thrown far). */
 static double g_refine(const torus_line *L, double a, double b, int sa,
                        double start)
 {
-    double x = start, ga = 0.0, gb = 0.0;
+    double x, ga = 0.0, gb = 0.0, ge[3];
+    ge[0] = tube_g_d(L, start, &ge[1], &ge[2]);
+    /* G's own sign at `start` contradicts the one the bracket was built on:
+     * the root is within G's rounding of `start`, where Newton (overshooting
+     * out of the bracket) and bisection would crawl.  A point a step
+     * tolerance inside: the final polish along the original ray, which may
+     * only move inside the bracket, then places it on either side. */
+    if (!((ge[0] > 0) == ((start == a) == (sa > 0)))) {
+        x = start == a ? a + TORUS_STEP_TOL : b - TORUS_STEP_TOL;
+        return x > a && x < b ? x : 0.5 * (a + b);
+    }
+    x = model_root(start, start == a ? 1.0 : -1.0, ge, a, b);
+    if (!(x > a && x < b))
+        x = start;
     for (int it = 0; it < TORUS_MAX_ITER; it++) {
         double px = L->P0.x + L->d.x * x, py = L->P0.y + L->d.y * x;
         double pz = L->P0.z + L->d.z * x;
         double rho = sqrt(px * px + py * py);
         double g = (rho - 1.0) * (rho - 1.0) + (pz - L->r) * (pz + L->r);
-        double dg = 2.0 * ((1.0 - 1.0 / rho) * (px * L->d.x + py * L->d.y)
-                           + pz * L->d.z);
+        /* G' ρ / 2: G's step g / G' with one division */
+        double dgr = (rho - 1.0) * (px * L->d.x + py * L->d.y) + rho * pz * L->d.z;
         double xn;
         int fell = 1;           /* no trusted values at the ends: no secant */
         if (g == 0.0)
@@ -254,7 +362,7 @@ static double g_refine(const torus_line *L, double a, double b, int sa,
         if (x > a && x < b) {
             if ((g > 0) == (sa > 0)) { a = x; ga = g; } else { b = x; gb = g; }
         }
-        xn = fallback_iterate(x - g / dg, a, b, ga, gb, &fell);
+        xn = fallback_iterate(x - 0.5 * g * rho / dgr, a, b, ga, gb, &fell);
         if (fabs(xn - x) <= TORUS_STEP_TOL)
             return xn;
         x = xn;
@@ -262,25 +370,88 @@ static double g_refine(const torus_line *L, double a, double b, int sa,
     return x;
 }
 
-/* The root of F in [a, b] where the torus function has sign sa at a and −sa
- * at b; fa, fb the computed F there (F is outside its rounding noise at
- * both); crit_a/b: the end is a critical point of F.  Halley. */
-static double root_refine(const torus_line *L, double a, double b, int sa,
-                          const double Fa[3], const double Fb[3])
+/* The roots of F in the brackets [pts[ia[k]], pts[ib[k]]], k < nj, where
+ * the torus function has sign sgn[ia[k]] at the left end and the opposite
+ * at the right; val[]: F, F', F'' at the points (F outside its rounding
+ * noise at both ends).  Halley from the model guess, the brackets in
+ * lock-step: the iterations of different roots are independent, so the core
+ * overlaps them instead of waiting for one root's last division before
+ * starting the next.  Each root follows exactly the iteration it would
+ * follow alone. */
+static void roots_refine(const torus_line *L, int nj, const int ia[],
+                         const int ib[], const double pts[],
+                         const double (*val)[3], const int sgn[], double u[])
 {
-    double x = root_guess(a, b, Fa, Fb), fa = Fa[0], fb = Fb[0];
-    int fell = 0, done;
-    for (int it = 0; it < TORUS_MAX_ITER; it++) {
-        double f1, f2, eb, xn;
-        double f = quartic(L, x, &f1, &f2, &eb);
-        if (fabs(f) <= eb)      /* in F's rounding noise: G polishes later */
-            return x;
-        xn = halley_step(x, f, f1, f2, sa, &a, &b, &fa, &fb, &fell, &done);
-        if (done)
-            return xn;
-        x = xn;
+    double a[RT_TORUS_MAX_HITS], b[RT_TORUS_MAX_HITS];
+    double fa[RT_TORUS_MAX_HITS], fb[RT_TORUS_MAX_HITS];
+    int fell[RT_TORUS_MAX_HITS], active[RT_TORUS_MAX_HITS], left = nj;
+    for (int k = 0; k < nj; k++) {
+        a[k] = pts[ia[k]];
+        b[k] = pts[ib[k]];
+        u[k] = root_guess(a[k], b[k], val[ia[k]], val[ib[k]]);
+        fa[k] = val[ia[k]][0];
+        fb[k] = val[ib[k]][0];
+        fell[k] = 0;
+        active[k] = 1;
     }
-    return x;
+    for (int it = 0; it < TORUS_MAX_ITER && left > 0; it++) {
+        for (int k = 0; k < nj; k++) {
+            double f1, f2, f;
+            int done;
+            if (!active[k])
+                continue;
+            f = quartic(L, u[k], &f1, &f2);
+            if (f_sign(L, f, u[k]) == 0) {  /* in F's noise: G polishes later */
+                active[k] = 0;
+                left--;
+                continue;
+            }
+            u[k] = halley_step(u[k], f, f1, f2, sgn[ia[k]], &a[k], &b[k],
+                               &fa[k], &fb[k], &fell[k], &done,
+                               TORUS_ROOT_STOP);
+            if (done) {
+                active[k] = 0;
+                left--;
+            }
+        }
+    }
+}
+
+/* Newton on G along the original ray S + c t from t, each step kept only if
+ * it stays inside the bracket [ta, tb]: ~1 ulp of position for every r (the
+ * expanded quartic only gives ~ulp / r) and full relative accuracy of small
+ * t.  G itself is evaluated in torus_ext (x87: 11 more bits): in double
+ * its own rounding along the ray (~r·ulp at a point ~ulp off) moves a
+ * root by up to ~ulp / cos(angle of incidence), many ulps on grazing and
+ * small-t roots; the step size G'/ρ (no cancellation) stays in double.
+ * *nrm: the outward normal ρ ∇G/2 = ((ρ − 1) x, (ρ − 1) y, ρ z) at the
+ * point before the (sub-ulp-of-r) steps. */
+static double polish_t(double t, double ta, double tb, rt_vec3 S, rt_vec3 c,
+                       double r, rt_vec3 *nrm)
+{
+    double x = S.x + c.x * t, y = S.y + c.y * t, z = S.z + c.z * t;
+    double rho = sqrt(x * x + y * y);   /* > 0: the axis is far from the tube */
+    double k = rho - 1.0;
+    *nrm = rt_vec3_make(k * x, k * y, rho * z);
+    for (int it = 0;; it++) {
+        /* G' ρ / 2, so that the step G / G' takes one division */
+        double dgr = k * (x * c.x + y * c.y) + rho * z * c.z;
+        torus_ext lx = S.x + (torus_ext)c.x * t;
+        torus_ext ly = S.y + (torus_ext)c.y * t;
+        torus_ext lz = S.z + (torus_ext)c.z * t;
+        torus_ext lk = TORUS_SQRT_EXT(lx * lx + ly * ly) - 1;
+        double tn = (double)(t - (lk * lk + (lz - r) * (lz + r)) * (0.5 * rho / dgr));
+        if (!(tn >= ta && tn <= tb))
+            return t;
+        if (fabs(tn - t) <= TORUS_POLISH_TOL * fabs(t) || it + 1 >= TORUS_POLISH_ITER)
+            return tn;
+        t = tn;
+        x = S.x + c.x * t;
+        y = S.y + c.y * t;
+        z = S.z + c.z * t;
+        rho = sqrt(x * x + y * y);
+        k = rho - 1.0;
+    }
 }
 
 int rt_torus_hit(double r, const rt_ray *ray, rt_hitinfo hits[RT_TORUS_MAX_HITS])
@@ -288,15 +459,21 @@ int rt_torus_hit(double r, const rt_ray *ray, rt_hitinfo hits[RT_TORUS_MAX_HITS]
     const rt_vec3 S = ray->start, c = ray->dir;
     torus_line L;
     rt_vec3 d, P0;
-    double len2, inv, icl, t0, e, D2, D, R, h, lo, hi, u_start;
+    double len2, inv, icl, t0, e, D2, R, h, lo, hi, u_start;
     double A, B, C, rhoc, q0, G0;
     double pts[6], val[6][3];
     int sgn[6], noisy[6], np, n = 0, lo_is_start = 0;
 
     if (!(r > 0.0 && r < 1.0))
         return 0;
-    if (!rt_vec3_is_finite(S) || !rt_vec3_is_finite(c))
-        return 0;
+    {
+        /* x − x is 0 for finite x and NaN for NaN or ±Inf: one test for all
+         * six components */
+        double fin = ((S.x - S.x) + (S.y - S.y)) + ((S.z - S.z) + (c.x - c.x)) +
+                     ((c.y - c.y) + (c.z - c.z));
+        if (!(fin == 0.0))
+            return 0;
+    }
 
     /* 1. unit direction; |c|² is rescaled by a power of two first when it
      * would overflow or lose precision to underflow */
@@ -327,11 +504,14 @@ int rt_torus_hit(double r, const rt_ray *ray, rt_hitinfo hits[RT_TORUS_MAX_HITS]
 
     /* 2. culling: bounding sphere, t > 0, slab */
     D2 = rt_vec3_dot(P0, P0);
-    D = sqrt(D2);
     R = 1.0 + r;
-    if (D > R + TORUS_SLACK)
+    if (D2 > (R + TORUS_SLACK) * (R + TORUS_SLACK))
         return 0;
-    h = sqrt(fmax(0.0, (R - D) * (R + D))) + TORUS_SLACK;
+    /* R² − D2: the error class of (R − D)(R + D) (the roundings of R and D2;
+     * Sterbenz makes the difference exact near tangency) without the square
+     * root D on the chain */
+    h = R * R - D2;
+    h = (h > 0.0 ? sqrt(h) : 0.0) + TORUS_SLACK;
     lo = -h;
     hi = h;
     u_start = -t0;                        /* u at t = 0 */
@@ -356,6 +536,18 @@ int rt_torus_hit(double r, const rt_ray *ray, rt_hitinfo hits[RT_TORUS_MAX_HITS]
     A = d.x * d.x + d.y * d.y;
     B = P0.x * d.x + P0.y * d.y;
     C = P0.x * P0.x + P0.y * P0.y;
+    {
+        /* the hole: ρ² = A u² + 2B u + C is convex in u, so when it is surely
+         * (beyond its rounding, bounded like F's) below (1 − r)² at both
+         * ends, the whole segment is in the hole, where no point of the
+         * torus (|ρ − 1| <= r) lies.  Rays through the hole stop here. */
+        double r1 = (1.0 - r) * (1.0 - r);
+        double ra = (A * lo + 2.0 * B) * lo + C, rb = (A * hi + 2.0 * B) * hi + C;
+        double ma = (A * lo * lo + C) + fabs(2.0 * B * lo) + r1;
+        double mb = (A * hi * hi + C) + fabs(2.0 * B * hi) + r1;
+        if (ra + TORUS_EVAL_ERR * ma < r1 && rb + TORUS_EVAL_ERR * mb < r1)
+            return 0;
+    }
     rhoc = sqrt(C);
     q0 = D2 + (1.0 - r) * (1.0 + r);
     /* s = F(0) = q0² − 4C, formed as G(P0)·H(P0) to avoid the cancellation */
@@ -373,6 +565,7 @@ int rt_torus_hit(double r, const rt_ray *ray, rt_hitinfo hits[RT_TORUS_MAX_HITS]
     L.P0 = P0;
     L.d = d;
     L.r = r;
+    L.ebmax = quartic_err(&L, -lo > hi ? lo : hi);
 
     /* 3a. critical points of F: roots of F' between the roots of F'' */
     np = 0;
@@ -390,17 +583,22 @@ int rt_torus_hit(double r, const rt_ray *ray, rt_hitinfo hits[RT_TORUS_MAX_HITS]
         for (int i = 0; i < nc; i++)
             cv[i] = (4.0 * cp[i] * cp[i] + 2.0 * L.p) * cp[i] + L.q;
         for (int i = 0; i + 1 < nc; i++) {
-            if (cv[i] == 0.0 && i > 0)
+            if (cv[i] == 0.0 && i > 0) {
+                sgn[np] = 0;
                 pts[np++] = cp[i];
-            else if ((cv[i] < 0.0 && cv[i + 1] > 0.0) ||
-                     (cv[i] > 0.0 && cv[i + 1] < 0.0))
-                pts[np++] = crit_refine(&L, cp[i], cp[i + 1],
-                                        cv[i] > 0.0 ? 1 : -1, cv[i], cv[i + 1],
-                                        i > 0, i + 1 < nc - 1,
-                                        /* convex piece: F'' > 0 at its
-                                         * midpoint (off the roots of F'') */
-                                        3.0 * (cp[i] + cp[i + 1]) *
-                                        (cp[i] + cp[i + 1]) + 2.0 * L.p > 0.0);
+            } else if ((cv[i] < 0.0 && cv[i + 1] > 0.0) ||
+                       (cv[i] > 0.0 && cv[i + 1] < 0.0)) {
+                pts[np] = crit_refine(&L, cp[i], cp[i + 1],
+                                      cv[i] > 0.0 ? 1 : -1, cv[i], cv[i + 1],
+                                      i > 0, i + 1 < nc - 1,
+                                      /* convex piece: F'' > 0 at its
+                                       * midpoint (off the roots of F'') */
+                                      3.0 * (cp[i] + cp[i + 1]) *
+                                      (cp[i] + cp[i + 1]) + 2.0 * L.p > 0.0,
+                                      val[np], &sgn[np]);
+                noisy[np] = 0;
+                np++;
+            }
         }
     }
     pts[np++] = hi;
@@ -408,14 +606,14 @@ int rt_torus_hit(double r, const rt_ray *ray, rt_hitinfo hits[RT_TORUS_MAX_HITS]
     /* 3b. signs at the points.  The ends of [lo, hi] are outside the torus,
      * except lo when it is the ray's start: then ask G at S itself. */
     for (int i = 1; i < np - 1; i++)
-        sgn[i] = sign_at(&L, pts[i], val[i], &noisy[i]);
+        if (sgn[i] == 0)        /* not already known from the search */
+            sgn[i] = sign_at(&L, pts[i], val[i], &noisy[i]);
     {
-        double eb;
-        val[0][0] = quartic(&L, pts[0], &val[0][1], &val[0][2], &eb);
-        noisy[0] = !(fabs(val[0][0]) > eb);
+        val[0][0] = quartic(&L, pts[0], &val[0][1], &val[0][2]);
+        noisy[0] = f_sign(&L, val[0][0], pts[0]) == 0;
         val[np - 1][0] = quartic(&L, pts[np - 1], &val[np - 1][1],
-                                 &val[np - 1][2], &eb);
-        noisy[np - 1] = !(fabs(val[np - 1][0]) > eb);
+                                 &val[np - 1][2]);
+        noisy[np - 1] = f_sign(&L, val[np - 1][0], pts[np - 1]) == 0;
     }
     sgn[np - 1] = 1;
     if (lo_is_start) {
@@ -430,49 +628,53 @@ int rt_torus_hit(double r, const rt_ray *ray, rt_hitinfo hits[RT_TORUS_MAX_HITS]
         sgn[0] = 1;
     }
 
-    /* 4. one root per sign change between consecutive non-zero points */
+    /* 4. one root per sign change between consecutive non-zero points:
+     * gather the brackets, refine them (F's together, G's one by one),
+     * then polish all and report them in order */
     {
-        int last = 0;
-        for (int i = 1; i < np && n < RT_TORUS_MAX_HITS; i++) {
-            double u, t, ta, tb;
+        double ju[RT_TORUS_MAX_HITS], uf[RT_TORUS_MAX_HITS], tj[RT_TORUS_MAX_HITS];
+        rt_vec3 nj[RT_TORUS_MAX_HITS];
+        int ja[RT_TORUS_MAX_HITS], jb[RT_TORUS_MAX_HITS];
+        int fa[RT_TORUS_MAX_HITS], fb[RT_TORUS_MAX_HITS], fk[RT_TORUS_MAX_HITS];
+        int last = 0, nj_ = 0, nf = 0;
+        for (int i = 1; i < np && nj_ < RT_TORUS_MAX_HITS; i++) {
             if (sgn[i] == 0 || sgn[i] == sgn[last]) {
                 if (sgn[i] != 0)
                     last = i;
                 continue;
             }
-            if (noisy[last] || noisy[i])
-                u = g_refine(&L, pts[last], pts[i], sgn[last],
-                             noisy[last] ? pts[last] : pts[i]);
-            else
-                u = root_refine(&L, pts[last], pts[i], sgn[last], val[last],
-                                val[i]);
-            /* 5. polish on G along the original ray (one Newton step; kept
-             * only if it stays inside the bracket) */
-            t = (t0 + u) * icl;
-            ta = (t0 + pts[last]) * icl;
-            tb = (t0 + pts[i]) * icl;
-            {
-                double x = S.x + c.x * t, y = S.y + c.y * t, z = S.z + c.z * t;
-                double rho = sqrt(x * x + y * y);
-                double k = 1.0 - 1.0 / rho;   /* rho > 0: the axis is far from the tube */
-                double g = (rho - 1.0) * (rho - 1.0) + (z - r) * (z + r);
-                double dg = 2.0 * (k * (x * c.x + y * c.y) + z * c.z);
-                double tn = t - g / dg;
-                if (tn >= ta && tn <= tb)
-                    t = tn;
-                if (t > 0.0 && t <= DBL_MAX) {  /* |c| tiny: t may overflow */
-                    /* the outward normal ∇G/2 = ((1 − 1/ρ) x, (1 − 1/ρ) y, z),
-                     * from the point before the (sub-ulp-of-r) polish step */
-                    rt_hitinfo *hp = &hits[n++];
-                    hp->t = t;
-                    hp->is_entering = sgn[i] < 0;
-                    hp->surface = 0;
-                    hp->object = NULL;
-                    hp->point = rt_ray_at(ray, t);
-                    hp->normal = rt_vec3_make(k * x, k * y, z);
-                }
+            ja[nj_] = last;
+            jb[nj_] = i;
+            if (noisy[last] || noisy[i]) {
+                ju[nj_] = g_refine(&L, pts[last], pts[i], sgn[last],
+                                   noisy[last] ? pts[last] : pts[i]);
+            } else {            /* F's brackets: the lock-step refinement */
+                fa[nf] = last;
+                fb[nf] = i;
+                fk[nf++] = nj_;
             }
+            nj_++;
             last = i;
+        }
+        if (nf > 0) {
+            roots_refine(&L, nf, fa, fb, pts, (const double (*)[3])val, sgn, uf);
+            for (int k = 0; k < nf; k++)
+                ju[fk[k]] = uf[k];
+        }
+        /* 5. polish on G along the original ray */
+        for (int k = 0; k < nj_; k++)
+            tj[k] = polish_t((t0 + ju[k]) * icl, (t0 + pts[ja[k]]) * icl,
+                             (t0 + pts[jb[k]]) * icl, S, c, r, &nj[k]);
+        for (int k = 0; k < nj_; k++) {
+            if (tj[k] > 0.0 && tj[k] <= DBL_MAX) {  /* |c| tiny: t may overflow */
+                rt_hitinfo *hp = &hits[n++];
+                hp->t = tj[k];
+                hp->is_entering = sgn[jb[k]] < 0;
+                hp->surface = 0;
+                hp->object = NULL;
+                hp->point = rt_ray_at(ray, tj[k]);
+                hp->normal = nj[k];
+            }
         }
     }
     return n;
