@@ -93,11 +93,46 @@ static void bvh_closest_hit_and_shadows_match_brute_force(void **state)
     rt_scene_destroy(s);
 }
 
+/* Every item once, inside its leaf's box (items with a NaN side aside);
+ * children inside their parents; at most RT_BVH_MAX_LEAF items a leaf. */
+static void check_tree(const rt__bvh *bvh, const rt_box *boxes, size_t n)
+{
+    int *seen = calloc(n, sizeof *seen);
+    size_t i;
+    assert_int_equal(bvh->item_count, n);
+    for (i = 0; i < bvh->node_count; i++) {
+        const rt__bvh_node *nd = &bvh->nodes[i];
+        if (nd->count > 0) {
+            uint32_t k;
+            assert_true(nd->count <= RT_BVH_MAX_LEAF);
+            for (k = nd->index; k < nd->index + nd->count; k++) {
+                const rt_box *b = &boxes[bvh->items[k]];
+                double lo[3] = {b->lo.x, b->lo.y, b->lo.z}, hi[3] = {b->hi.x, b->hi.y, b->hi.z};
+                int a;
+                seen[bvh->items[k]]++;
+                for (a = 0; a < 3; a++)
+                    if (!isnan(lo[a]) && !isnan(hi[a]))
+                        assert_true(nd->lo[a] <= lo[a] && nd->hi[a] >= hi[a]);
+            }
+        } else {
+            const rt__bvh_node *l = &bvh->nodes[i + 1], *r = &bvh->nodes[nd->index];
+            int a;
+            assert_true(nd->index > i + 1 && nd->index < bvh->node_count);
+            for (a = 0; a < 3; a++)
+                assert_true(nd->lo[a] <= l->lo[a] && nd->lo[a] <= r->lo[a] &&
+                            nd->hi[a] >= l->hi[a] && nd->hi[a] >= r->hi[a]);
+        }
+    }
+    for (i = 0; i < n; i++)
+        assert_int_equal(seen[i], 1);
+    assert_true(bvh->node_count < 2 * n);
+    free(seen);
+}
+
 static void bvh_tree_is_well_formed(void **state)
 {
     enum { N = 5000 };
     rt_box *boxes = malloc(sizeof *boxes * N);
-    int *seen = calloc(N, sizeof *seen);
     rt__bvh bvh;
     size_t i;
     (void)state;
@@ -108,35 +143,53 @@ static void bvh_tree_is_well_formed(void **state)
         boxes[i].lo = rt_vec3_make(x - e, y - e, z - e);
         boxes[i].hi = rt_vec3_make(x + e, y + e, z + e);
     }
-    assert_int_equal(rt__bvh_build(&bvh, boxes, N), RT_OK);
-    assert_int_equal(bvh.item_count, N);
-    for (i = 0; i < bvh.node_count; i++) {
-        const rt__bvh_node *n = &bvh.nodes[i];
-        if (n->count > 0) {
-            uint32_t k;
-            assert_true(n->count <= 8);
-            for (k = n->index; k < n->index + n->count; k++) {
-                const rt_box *b = &boxes[bvh.items[k]];
-                seen[bvh.items[k]]++;
-                /* every item's box inside its leaf's box */
-                assert_true(n->lo[0] <= b->lo.x && n->hi[0] >= b->hi.x);
-                assert_true(n->lo[1] <= b->lo.y && n->hi[2] >= b->hi.z);
-            }
-        } else {
-            const rt__bvh_node *l = &bvh.nodes[i + 1], *r = &bvh.nodes[n->index];
-            int a;
-            assert_true(n->index > i + 1 && n->index < bvh.node_count);
-            for (a = 0; a < 3; a++)
-                assert_true(n->lo[a] <= l->lo[a] && n->lo[a] <= r->lo[a] &&
-                            n->hi[a] >= l->hi[a] && n->hi[a] >= r->hi[a]);
-        }
-    }
-    for (i = 0; i < N; i++)
-        assert_int_equal(seen[i], 1);
-    assert_true(bvh.node_count < 2 * N);
+    assert_int_equal(rt__bvh_build(&bvh, boxes, NULL, N), RT_OK);
+    check_tree(&bvh, boxes, N);
     rt__bvh_release(&bvh);
     free(boxes);
-    free(seen);
+}
+
+/* The tree is the same for any number of threads, with and without costs:
+ * enough boxes for the chunked top and several subtree tasks, a tenth of
+ * them at one point and a few NaN and huge ones. */
+static void bvh_is_the_same_for_any_thread_count(void **state)
+{
+    enum { N = 150000 };
+    rt_box *boxes = malloc(sizeof *boxes * N);
+    float *costs = malloc(sizeof *costs * N);
+    const int threads[] = {2, 3, 8, 0};
+    const float *cost_sets[2];
+    size_t i, t, c;
+    (void)state;
+    for (i = 0; i < N; i++) {
+        double x = uniform(-100, 100), y = uniform(-10, 10), z = uniform(-100, 100), e = uniform(0, 1);
+        if (i % 10 == 0) x = y = z = 5;
+        boxes[i].lo = rt_vec3_make(x - e, y - e, z - e);
+        boxes[i].hi = rt_vec3_make(x + e, y + e, z + e);
+        if (i % 1000 == 1) boxes[i].lo.x = NAN;
+        if (i % 1000 == 2) boxes[i].hi = rt_vec3_make(1e300, 1e300, 1e300);
+        costs[i] = (float)uniform(0.5, 4);
+    }
+    cost_sets[0] = NULL;
+    cost_sets[1] = costs;
+    for (c = 0; c < 2; c++) {
+        rt__bvh one;
+        assert_int_equal(rt__bvh_build_threads(&one, boxes, cost_sets[c], N, 1), RT_OK);
+        assert_true(one.node_count > 1);
+        check_tree(&one, boxes, N);
+        for (t = 0; t < sizeof threads / sizeof *threads; t++) {
+            rt__bvh many;
+            assert_int_equal(rt__bvh_build_threads(&many, boxes, cost_sets[c], N, threads[t]), RT_OK);
+            assert_int_equal(many.node_count, one.node_count);
+            assert_int_equal(many.item_count, one.item_count);
+            assert_memory_equal(many.nodes, one.nodes, one.node_count * sizeof *one.nodes);
+            assert_memory_equal(many.items, one.items, one.item_count * sizeof *one.items);
+            rt__bvh_release(&many);
+        }
+        rt__bvh_release(&one);
+    }
+    free(boxes);
+    free(costs);
 }
 
 int main(void)
@@ -144,6 +197,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(bvh_closest_hit_and_shadows_match_brute_force),
         cmocka_unit_test(bvh_tree_is_well_formed),
+        cmocka_unit_test(bvh_is_the_same_for_any_thread_count),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

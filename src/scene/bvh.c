@@ -1,32 +1,70 @@
-/* Binned SAH construction of the BVH. */
+/* Binned SAH construction of the BVH, optionally on several threads.
+ *
+ * Outline.  One pass converts the double boxes into 32-byte prims (float
+ * boxes rounded outward, the caller's index, the item's cost) and finds the
+ * root's box and centroid box.  A node is then split with two passes over
+ * its prims: binning (16 bins on each of the three axes at once, the bins
+ * holding item boxes, so that the children's boxes are unions of bins and
+ * need no pass of their own) and the partition (which finds the children's
+ * centroid boxes on the way).
+ *
+ * Threads.  Nodes of more than TASK_PRIMS prims (the "top") are split chunk
+ * by chunk: every CHUNK_PRIMS prims are binned and partitioned on their own
+ * and the chunks are merged in chunk order, so the result does not depend on
+ * which thread did which chunk.  Below the top every subtree is a task built
+ * by one thread into its own slice of a scratch node array; the slices are
+ * stitched together depth first at the end.  Chunk and task boundaries only
+ * depend on the input, never on the number of threads: the tree is the same
+ * for any thread count (and without threads).  Worker threads never
+ * allocate: every buffer is made by the calling thread beforehand. */
+#ifdef RT_HAVE_THREADS
+#  define _POSIX_C_SOURCE 200809L
+#  include <pthread.h>
+#  include <unistd.h>
+#endif
 #include <float.h>
 #include <string.h>
 #include "scene/bvh.h"
 
 #define BINS 16
-#define MAX_LEAF 8          /* a leaf never holds more, but for depth limits */
-/* SAH cost of a node visit relative to one object test.  Measured on
- * 1920×1080 primary rays over 10⁴ and 10⁶ spheres (bench/spheres.c): 0.5,
- * 1 and 2 are within the machine's noise in speed, while the memory per
- * object falls from 175 to 163 to 138 bytes; 1 keeps leaves small for the
- * costlier shapes (the torus). */
+/* SAH cost of a node visit relative to one sphere test (the costs given to
+ * rt__bvh_build are relative to the same test).  See the table below. */
+#ifndef COST_TRAVERSE
 #define COST_TRAVERSE 1.0
+#endif
+/* Subtrees of at most TASK_PRIMS prims are built by one thread each (small
+ * enough for a few dozen tasks at 10^6 to balance the threads, big enough
+ * that the top, split chunk-wise, is only a few levels); top nodes are
+ * processed in chunks of CHUNK_PRIMS prims (256 KB of prims: several chunks
+ * per thread even at the lowest top node). */
+#define TASK_PRIMS ((size_t)1 << 15)
+#define CHUNK_PRIMS ((size_t)1 << 13)
+/* Most threads a build uses (more cores than this gain nothing here). */
+#define MAX_THREADS 64
 
 /* What the builder moves around: the box (already rounded outward to the
- * floats the nodes store), its centre and the caller's index.  Kept in one
- * array and partitioned in place, so every pass reads memory in order. */
+ * floats the nodes store), the caller's index and the item's cost.  The
+ * centre is recomputed from the box where needed. */
 typedef struct prim {
-    float lo[3], hi[3], c[3];
+    float lo[3], hi[3];
     uint32_t id;
+    float cost;
 } prim;
 
 typedef struct box3 { float lo[3], hi[3]; } box3;
 
-typedef struct builder {
-    prim *prims;
-    rt__bvh_node *nodes;
-    size_t node_count, node_capacity;
-} builder;
+/* The bins of all three axes. */
+typedef struct bins {
+    box3 box[3][BINS];
+    double cost[3][BINS];
+    size_t n[3][BINS];
+} bins;
+
+/* A chosen split: axis < 0 for a leaf; bin == BINS for the count split. */
+typedef struct split {
+    int axis, bin;
+    box3 lbox, rbox;         /* the children's boxes (binned splits only) */
+} split;
 
 static void box_empty(box3 *b)
 {
@@ -35,7 +73,7 @@ static void box_empty(box3 *b)
 }
 
 /* (written as selects so the compiler emits branch-free min/max: the
- * builder's inner loop) */
+ * builder's inner loop; a NaN side leaves the box as it was) */
 static void box_grow(box3 *b, const float *lo, const float *hi)
 {
     int a;
@@ -68,17 +106,13 @@ static float round_up(double v)
     return (double)f < v ? nextafterf(f, INFINITY) : f;
 }
 
-static size_t new_node(builder *b)
+/* The one definition of an item's centre (binning and partition must agree
+ * bit for bit); halves first so that no finite box overflows. */
+static void centroid(const prim *p, float c[3])
 {
-    if (b->node_count == b->node_capacity) {
-        size_t cap = b->node_capacity * 2;
-        rt__bvh_node *p = rt__realloc_array(b->nodes, cap, sizeof *p);
-        if (p == NULL)
-            return (size_t)-1;
-        b->nodes = p;
-        b->node_capacity = cap;
-    }
-    return b->node_count++;
+    int a;
+    for (a = 0; a < 3; a++)
+        c[a] = 0.5f * p->lo[a] + 0.5f * p->hi[a];
 }
 
 static int bin_of(float c, float lo, float scale)
@@ -88,176 +122,779 @@ static int bin_of(float c, float lo, float scale)
     return !(f >= 0) ? 0 : f >= BINS ? BINS - 1 : (int)f;
 }
 
-/* Builds the subtree over prims[first .. first+n); returns 0 on failure. */
-static int build(builder *b, size_t first, size_t n, int depth)
+/* Per-axis bin scales over the centroid box (0: the axis cannot split). */
+static void bin_scales(const box3 *cbox, float scale[3])
 {
-    size_t id = new_node(b), i, best_split = 0;
-    prim *p = b->prims + first;
-    box3 bounds, cbounds;
-    int a, best_axis = -1;
-    double best_cost;
-    float scale[3];
-    if (id == (size_t)-1)
-        return 0;
-    box_empty(&bounds);
-    box_empty(&cbounds);
-    for (i = 0; i < n; i++) {
-        box_grow(&bounds, p[i].lo, p[i].hi);
-        box_grow(&cbounds, p[i].c, p[i].c);
-    }
+    int a;
     for (a = 0; a < 3; a++) {
-        b->nodes[id].lo[a] = bounds.lo[a];
-        b->nodes[id].hi[a] = bounds.hi[a];
-    }
-    b->nodes[id].axis = 0;
-
-    /* binned SAH over the centroids, all three axes in one pass */
-    best_cost = (double)n;                     /* cost of making a leaf */
-    if (n > 1) {
-        box3 bin_box[3][BINS];
-        size_t bin_n[3][BINS];
-        double area = box_area(&bounds);
-        int k;
-        for (a = 0; a < 3; a++) {
-            double extent = (double)cbounds.hi[a] - (double)cbounds.lo[a];
-            /* (just under BINS / extent: the largest centroid still lands
-             * in the last bin after float rounding) */
-            scale[a] = extent > 0 ? (float)(BINS * (1 - 1e-6) / extent) : 0;
-            for (k = 0; k < BINS; k++) {
-                box_empty(&bin_box[a][k]);
-                bin_n[a][k] = 0;
-            }
-        }
-        for (i = 0; i < n; i++)
-            for (a = 0; a < 3; a++) {
-                int bi = bin_of(p[i].c[a], cbounds.lo[a], scale[a]);
-                bin_n[a][bi]++;
-                box_grow(&bin_box[a][bi], p[i].lo, p[i].hi);
-            }
-        for (a = 0; a < 3; a++) {
-            box3 left, right;
-            double left_area[BINS];
-            size_t right_n = 0;
-            if (scale[a] == 0)
-                continue;
-            box_empty(&left);
-            for (k = 0; k < BINS - 1; k++) {
-                box_grow(&left, bin_box[a][k].lo, bin_box[a][k].hi);
-                left_area[k] = box_area(&left);
-            }
-            box_empty(&right);
-            for (k = BINS - 1; k > 0; k--) {
-                size_t left_n;
-                double cost;
-                box_grow(&right, bin_box[a][k].lo, bin_box[a][k].hi);
-                right_n += bin_n[a][k];
-                left_n = n - right_n;
-                if (left_n == 0 || right_n == 0)
-                    continue;
-                cost = COST_TRAVERSE + (left_area[k - 1] * (double)left_n +
-                                        box_area(&right) * (double)right_n) / area;
-                if (cost < best_cost) {
-                    best_cost = cost;
-                    best_axis = a;
-                    best_split = (size_t)k;
-                }
-            }
-        }
-    }
-    /* Halve by count when SAH finds nothing better than a big leaf (all
-     * centroids equal, heavy overlap), and always in the lower half of the
-     * depth budget, so that 32 more levels split any count down to a leaf. */
-    if ((best_axis < 0 && n > MAX_LEAF) || (n > MAX_LEAF && depth >= RT_BVH_MAX_DEPTH / 2)) {
-        best_axis = 0;
-        best_split = BINS;   /* marker: split by count */
-    }
-    if (best_axis < 0) {
-        b->nodes[id].index = (uint32_t)first;
-        b->nodes[id].count = (uint16_t)n;
-        return 1;
-    }
-    {
-        size_t mid;
-        if (best_split == BINS) {
-            mid = n / 2;
-        } else {
-            /* partition: centroids in bins below best_split go left */
-            size_t lo_i = 0, hi_i = n;
-            while (lo_i < hi_i) {
-                if ((size_t)bin_of(p[lo_i].c[best_axis], cbounds.lo[best_axis], scale[best_axis]) <
-                    best_split) {
-                    lo_i++;
-                } else {
-                    prim t = p[lo_i];
-                    p[lo_i] = p[--hi_i];
-                    p[hi_i] = t;
-                }
-            }
-            mid = lo_i;
-        }
-        b->nodes[id].count = 0;
-        b->nodes[id].axis = (uint16_t)best_axis;
-        if (!build(b, first, mid, depth + 1))
-            return 0;
-        b->nodes[id].index = (uint32_t)b->node_count;
-        return build(b, first + mid, n - mid, depth + 1);
+        double extent = (double)cbox->hi[a] - (double)cbox->lo[a];
+        /* (just under BINS / extent: the largest centroid still lands in
+         * the last bin after float rounding) */
+        scale[a] = extent > 0 ? (float)(BINS * (1 - 1e-6) / extent) : 0;
     }
 }
 
-rt_status rt__bvh_build(rt__bvh *bvh, const rt_box *boxes, size_t n)
+static void bins_empty(bins *B)
+{
+    int a, k;
+    for (a = 0; a < 3; a++)
+        for (k = 0; k < BINS; k++) {
+            box_empty(&B->box[a][k]);
+            B->cost[a][k] = 0;
+            B->n[a][k] = 0;
+        }
+}
+
+/* (with unit costs the cost sums are the counts: filled in by bins_costs,
+ * saving the binning loop a chain of additions) */
+static void bins_add(bins *B, const prim *p, size_t n, const box3 *cbox, const float scale[3],
+                     int unit_costs)
+{
+    size_t i;
+    for (i = 0; i < n; i++) {
+        float c[3];
+        int a;
+        centroid(&p[i], c);
+        for (a = 0; a < 3; a++) {
+            int k = bin_of(c[a], cbox->lo[a], scale[a]);
+            B->n[a][k]++;
+            if (!unit_costs)
+                B->cost[a][k] += p[i].cost;
+            box_grow(&B->box[a][k], p[i].lo, p[i].hi);
+        }
+    }
+}
+
+static void bins_costs(bins *B, int unit_costs)
+{
+    int a, k;
+    if (unit_costs)
+        for (a = 0; a < 3; a++)
+            for (k = 0; k < BINS; k++)
+                B->cost[a][k] = (double)B->n[a][k];
+}
+
+/* into += from (boxes: exact in any order; costs: callers merge in a fixed
+ * order) */
+static void bins_merge(bins *into, const bins *from)
+{
+    int a, k;
+    for (a = 0; a < 3; a++)
+        for (k = 0; k < BINS; k++) {
+            box_grow(&into->box[a][k], from->box[a][k].lo, from->box[a][k].hi);
+            into->cost[a][k] += from->cost[a][k];
+            into->n[a][k] += from->n[a][k];
+        }
+}
+
+/* The SAH choice for a node of n items with box `box`, from its bins.  A
+ * leaf when it is cheapest and small enough; else the cheapest binned split;
+ * the count split when there is none (all centres equal) or deep down (so
+ * that the rest of the depth budget halves any count down to a leaf).  The
+ * sweeps skip empty bins: a split at an empty bin has the same two sides as
+ * the split at the next bin up, which the sweep (upwards ties win) sees
+ * first. */
+static void choose_split(const bins *B, const box3 *box, size_t n, int depth, split *s)
+{
+    double area = box_area(box), leaf_cost = 0, best = INFINITY;
+    int a, k;
+    s->axis = -1;
+    s->bin = 0;
+    for (k = 0; k < BINS; k++)
+        leaf_cost += B->cost[0][k];
+    if (n > 1) {
+        for (a = 0; a < 3; a++) {
+            int at[BINS], m = 0, j;
+            double left_area[BINS], left_cost[BINS], rc = 0;
+            box3 acc;
+            for (k = 0; k < BINS; k++)
+                if (B->n[a][k] > 0)
+                    at[m++] = k;
+            if (m < 2)
+                continue;
+            box_empty(&acc);
+            left_cost[0] = 0;
+            for (j = 0; j < m - 1; j++) {
+                box_grow(&acc, B->box[a][at[j]].lo, B->box[a][at[j]].hi);
+                left_area[j] = box_area(&acc);
+                left_cost[j] = (j > 0 ? left_cost[j - 1] : 0) + B->cost[a][at[j]];
+            }
+            box_empty(&acc);
+            for (j = m - 1; j > 0; j--) {
+                double cost;
+                box_grow(&acc, B->box[a][at[j]].lo, B->box[a][at[j]].hi);
+                rc += B->cost[a][at[j]];
+                cost = COST_TRAVERSE +
+                       (left_area[j - 1] * left_cost[j - 1] + box_area(&acc) * rc) / area;
+                if (cost < best) {
+                    best = cost;
+                    s->axis = a;
+                    s->bin = at[j];
+                }
+            }
+        }
+    }
+    if (s->axis >= 0) {
+        box_empty(&s->lbox);
+        box_empty(&s->rbox);
+        for (k = 0; k < BINS; k++)
+            box_grow(k < s->bin ? &s->lbox : &s->rbox, B->box[s->axis][k].lo,
+                     B->box[s->axis][k].hi);
+    }
+    if (n <= RT_BVH_MAX_LEAF && !(best < leaf_cost)) {
+        s->axis = -1;
+    } else if (n > RT_BVH_MAX_LEAF && (s->axis < 0 || depth >= RT_BVH_MAX_DEPTH / 2)) {
+        s->axis = 0;
+        s->bin = BINS;
+    }
+}
+
+/* Partitions p[0..n) in place, the items whose centre falls in a bin below
+ * s->bin first (Hoare's two-sided scan); returns their count and grows lc/rc
+ * by the centres of each side. */
+static size_t partition_scan(prim *p, size_t n, const split *s, const box3 *cbox,
+                             const float scale[3], box3 *lc, box3 *rc)
+{
+    const int a = s->axis;
+    const float lo = cbox->lo[a], sc = scale[a];
+    size_t i = 0, j = n;
+    float c[3];
+    for (;;) {
+        while (i < j) {
+            centroid(&p[i], c);
+            if (bin_of(c[a], lo, sc) >= s->bin)
+                break;
+            box_grow(lc, c, c);
+            i++;
+        }
+        if (i == j)
+            break;
+        box_grow(rc, c, c);   /* p[i] goes right */
+        while (--j > i) {
+            centroid(&p[j], c);
+            if (bin_of(c[a], lo, sc) < s->bin)
+                break;
+            box_grow(rc, c, c);
+        }
+        if (j == i)
+            break;
+        box_grow(lc, c, c);   /* p[j] goes left */
+        {
+            prim t = p[i];
+            p[i] = p[j];
+            p[j] = t;
+        }
+        i++;
+    }
+    return i;
+}
+
+/* Grows l by c when left, else r (selects, no branch). */
+static void grow_either(box3 *l, box3 *r, const float c[3], int left)
+{
+    int x;
+    for (x = 0; x < 3; x++) {
+        float ll = c[x] < l->lo[x] ? c[x] : l->lo[x], lh = c[x] > l->hi[x] ? c[x] : l->hi[x];
+        float rl = c[x] < r->lo[x] ? c[x] : r->lo[x], rh = c[x] > r->hi[x] ? c[x] : r->hi[x];
+        l->lo[x] = left ? ll : l->lo[x];
+        l->hi[x] = left ? lh : l->hi[x];
+        r->lo[x] = left ? r->lo[x] : rl;
+        r->hi[x] = left ? r->hi[x] : rh;
+    }
+}
+
+/* The partition of partition_scan, block-wise: a block of PART_BLOCK items
+ * at either end is classified without branches (the side of an item is a
+ * coin toss to the branch predictor), noting the misplaced ones, which are
+ * then swapped pairwise (Edelkamp and Weiß, "BlockQuicksort", 2016).  What
+ * is left in the middle, fewer than two blocks and the unfinished block, is
+ * scanned again (growing a box twice by a centre changes nothing). */
+#define PART_BLOCK 64        /* block offsets fit an unsigned char */
+static size_t partition(prim *p, size_t n, const split *s, const box3 *cbox, const float scale[3],
+                        box3 *lc, box3 *rc)
+{
+    const int a = s->axis, bin = s->bin;
+    const float lo = cbox->lo[a], sc = scale[a];
+    unsigned char offl[PART_BLOCK], offr[PART_BLOCK];
+    size_t l = 0, r = n, nl = 0, nr = 0, sl = 0, sr = 0, k, m;
+    box3 L = *lc, R = *rc;
+    while (r - l >= 2 * PART_BLOCK) {
+        if (nl == 0) {
+            sl = 0;
+            for (k = 0; k < PART_BLOCK; k++) {
+                float c[3];
+                int left;
+                centroid(&p[l + k], c);
+                left = bin_of(c[a], lo, sc) < bin;
+                offl[nl] = (unsigned char)k;
+                nl += (size_t)!left;
+                grow_either(&L, &R, c, left);
+            }
+        }
+        if (nr == 0) {
+            sr = 0;
+            for (k = 0; k < PART_BLOCK; k++) {
+                float c[3];
+                int left;
+                centroid(&p[r - 1 - k], c);
+                left = bin_of(c[a], lo, sc) < bin;
+                offr[nr] = (unsigned char)k;
+                nr += (size_t)left;
+                grow_either(&L, &R, c, left);
+            }
+        }
+        m = nl < nr ? nl : nr;
+        for (k = 0; k < m; k++) {
+            prim *x = &p[l + offl[sl + k]], *y = &p[r - 1 - offr[sr + k]], t = *x;
+            *x = *y;
+            *y = t;
+        }
+        nl -= m;
+        nr -= m;
+        sl += m;
+        sr += m;
+        if (nl == 0)
+            l += PART_BLOCK;
+        if (nr == 0)
+            r -= PART_BLOCK;
+    }
+    *lc = L;
+    *rc = R;
+    return l + partition_scan(p + l, r - l, s, cbox, scale, lc, rc);
+}
+
+/* Box and centroid box of p[0..n), grown into b and cb. */
+static void bounds_of(const prim *p, size_t n, box3 *b, box3 *cb)
+{
+    size_t i;
+    for (i = 0; i < n; i++) {
+        float c[3];
+        centroid(&p[i], c);
+        box_grow(b, p[i].lo, p[i].hi);
+        box_grow(cb, c, c);
+    }
+}
+
+/* ---- subtrees: one thread each ------------------------------------------- */
+
+typedef struct task {
+    size_t first, n;         /* prims[first .. first+n)                       */
+    box3 box, cbox;
+    int depth;
+    rt__bvh_node *nodes;     /* its slice of the scratch array (2n - 1 fit)   */
+    size_t node_count;       /* local indices; leaves index the prims          */
+} task;
+
+static void set_box(rt__bvh_node *node, const box3 *b)
+{
+    int a;
+    for (a = 0; a < 3; a++) {
+        node->lo[a] = b->lo[a];
+        node->hi[a] = b->hi[a];
+    }
+}
+
+static void build_subtree(task *t, prim *prims, size_t first, size_t n, const box3 *box,
+                          const box3 *cbox, int depth, int unit_costs)
+{
+    size_t id = t->node_count++, mid;
+    rt__bvh_node *node = &t->nodes[id];
+    prim *p = prims + first;
+    box3 lb, rb, lc, rc;
+    split s;
+    float scale[3];
+    set_box(node, box);
+    node->axis = 0;
+    {
+        bins B;
+        bins_empty(&B);
+        bin_scales(cbox, scale);
+        bins_add(&B, p, n, cbox, scale, unit_costs);
+        bins_costs(&B, unit_costs);
+        choose_split(&B, box, n, depth, &s);
+    }
+    if (s.axis < 0) {
+        node->index = (uint32_t)first;
+        node->count = (uint16_t)n;
+        return;
+    }
+    box_empty(&lc);
+    box_empty(&rc);
+    if (s.bin == BINS) {
+        mid = n / 2;
+        box_empty(&lb);
+        box_empty(&rb);
+        bounds_of(p, mid, &lb, &lc);
+        bounds_of(p + mid, n - mid, &rb, &rc);
+    } else {
+        mid = partition(p, n, &s, cbox, scale, &lc, &rc);
+        lb = s.lbox;
+        rb = s.rbox;
+    }
+    node->count = 0;
+    node->axis = (uint16_t)s.axis;
+    build_subtree(t, prims, first, mid, &lb, &lc, depth + 1, unit_costs);
+    t->nodes[id].index = (uint32_t)t->node_count;
+    build_subtree(t, prims, first + mid, n - mid, &rb, &rc, depth + 1, unit_costs);
+}
+
+/* ---- a pool of workers that run numbered jobs ------------------------------ */
+
+typedef void (*job_fn)(void *arg, size_t job);
+
+typedef struct pool {
+    int threads;             /* workers started + the caller                  */
+#ifdef RT_HAVE_THREADS
+    pthread_mutex_t lock;
+    pthread_cond_t go, done;
+    unsigned generation;
+    int quit;
+    job_fn fn;
+    void *arg;
+    size_t jobs, next, finished;
+    pthread_t ids[MAX_THREADS];
+#endif
+} pool;
+
+#ifdef RT_HAVE_THREADS
+/* Takes jobs until none is left; called and returns with the lock held. */
+static void take_jobs(pool *P)
+{
+    while (P->next < P->jobs) {
+        size_t j = P->next++;
+        job_fn fn = P->fn;
+        void *arg = P->arg;
+        pthread_mutex_unlock(&P->lock);
+        fn(arg, j);
+        pthread_mutex_lock(&P->lock);
+        if (++P->finished == P->jobs)
+            pthread_cond_signal(&P->done);
+    }
+}
+
+static void *worker(void *arg)
+{
+    pool *P = (pool *)arg;
+    unsigned seen = 0;
+    pthread_mutex_lock(&P->lock);
+    for (;;) {
+        while (P->generation == seen && !P->quit)
+            pthread_cond_wait(&P->go, &P->lock);
+        if (P->quit)
+            break;
+        seen = P->generation;
+        take_jobs(P);
+    }
+    pthread_mutex_unlock(&P->lock);
+    return NULL;
+}
+#endif
+
+/* Starts up to threads - 1 workers (0: one per online core); fewer when the
+ * system refuses, which changes nothing but the speed. */
+static void pool_start(pool *P, int threads)
+{
+    P->threads = 1;
+#ifdef RT_HAVE_THREADS
+    if (threads == 0) {
+        long c = sysconf(_SC_NPROCESSORS_ONLN);
+        threads = c < 1 ? 1 : c > MAX_THREADS ? MAX_THREADS : (int)c;
+    }
+    if (threads > MAX_THREADS)
+        threads = MAX_THREADS;
+    if (threads <= 1)
+        return;
+    P->generation = 0;
+    P->quit = 0;
+    P->jobs = P->next = P->finished = 0;
+    if (pthread_mutex_init(&P->lock, NULL) != 0)
+        return;
+    if (pthread_cond_init(&P->go, NULL) != 0) {
+        pthread_mutex_destroy(&P->lock);
+        return;
+    }
+    if (pthread_cond_init(&P->done, NULL) != 0) {
+        pthread_cond_destroy(&P->go);
+        pthread_mutex_destroy(&P->lock);
+        return;
+    }
+    while (P->threads < threads &&
+           pthread_create(&P->ids[P->threads - 1], NULL, worker, P) == 0)
+        P->threads++;
+    if (P->threads == 1) {
+        pthread_cond_destroy(&P->done);
+        pthread_cond_destroy(&P->go);
+        pthread_mutex_destroy(&P->lock);
+    }
+#else
+    (void)threads;
+#endif
+}
+
+static void pool_run(pool *P, job_fn fn, void *arg, size_t jobs)
+{
+    size_t j;
+#ifdef RT_HAVE_THREADS
+    if (P->threads > 1 && jobs > 1) {
+        pthread_mutex_lock(&P->lock);
+        P->fn = fn;
+        P->arg = arg;
+        P->jobs = jobs;
+        P->next = P->finished = 0;
+        P->generation++;
+        pthread_cond_broadcast(&P->go);
+        take_jobs(P);
+        while (P->finished < P->jobs)
+            pthread_cond_wait(&P->done, &P->lock);
+        pthread_mutex_unlock(&P->lock);
+        return;
+    }
+#endif
+    for (j = 0; j < jobs; j++)
+        fn(arg, j);
+}
+
+static void pool_stop(pool *P)
+{
+#ifdef RT_HAVE_THREADS
+    int i;
+    if (P->threads <= 1)
+        return;
+    pthread_mutex_lock(&P->lock);
+    P->quit = 1;
+    pthread_cond_broadcast(&P->go);
+    pthread_mutex_unlock(&P->lock);
+    for (i = 0; i < P->threads - 1; i++)
+        pthread_join(P->ids[i], NULL);
+    pthread_cond_destroy(&P->done);
+    pthread_cond_destroy(&P->go);
+    pthread_mutex_destroy(&P->lock);
+#else
+    (void)P;
+#endif
+    P->threads = 1;
+}
+
+/* ---- the whole build --------------------------------------------------------- */
+
+/* A node of the top: an inner node, or (task != NONE) a task's subtree. */
+#define NO_TASK ((size_t)-1)
+typedef struct top_node {
+    rt__bvh_node node;       /* inner: index = right child's top index         */
+    size_t task, at;         /* the task; the index in the final array         */
+} top_node;
+
+typedef struct chunk {
+    bins B;
+    box3 box, cbox, lc, rc;  /* setup: bounds; partition: children's centres  */
+    size_t left;             /* items that went left                           */
+} chunk;
+
+typedef struct builder {
+    const rt_box *boxes;
+    const float *costs;
+    size_t n;
+    prim *prims, *spare;     /* spare: scratch prims (aliases the node scratch) */
+    rt__bvh_node *scratch;   /* 2n nodes: the tasks' slices                     */
+    uint32_t *items;
+    top_node *top;
+    size_t top_count, top_capacity;
+    task *tasks;
+    size_t task_count, task_capacity;
+    size_t *order;           /* tasks, biggest first                            */
+    chunk *chunks;
+    pool pool;
+    /* the top node being split (read by the chunk jobs) */
+    size_t first, count, left_total;
+    box3 cbox;
+    float scale[3];
+    split s;
+} builder;
+
+static size_t chunk_len(const builder *b, size_t c)
+{
+    size_t start = c * CHUNK_PRIMS;
+    return b->count - start < CHUNK_PRIMS ? b->count - start : CHUNK_PRIMS;
+}
+
+static void setup_job(void *arg, size_t c)
+{
+    builder *b = (builder *)arg;
+    chunk *ch = &b->chunks[c];
+    size_t i, start = c * CHUNK_PRIMS, end = start + chunk_len(b, c);
+    box_empty(&ch->box);
+    box_empty(&ch->cbox);
+    for (i = start; i < end; i++) {
+        prim *p = &b->prims[i];
+        const rt_box *x = &b->boxes[i];
+        p->lo[0] = round_down(x->lo.x); p->hi[0] = round_up(x->hi.x);
+        p->lo[1] = round_down(x->lo.y); p->hi[1] = round_up(x->hi.y);
+        p->lo[2] = round_down(x->lo.z); p->hi[2] = round_up(x->hi.z);
+        p->id = (uint32_t)i;
+        p->cost = b->costs ? b->costs[i] : 1.0f;
+    }
+    bounds_of(b->prims + start, end - start, &ch->box, &ch->cbox);
+}
+
+static void bin_job(void *arg, size_t c)
+{
+    builder *b = (builder *)arg;
+    chunk *ch = &b->chunks[c];
+    bins_empty(&ch->B);
+    bins_add(&ch->B, b->prims + b->first + c * CHUNK_PRIMS, chunk_len(b, c), &b->cbox, b->scale,
+             b->costs == NULL);
+}
+
+static void partition_job(void *arg, size_t c)
+{
+    builder *b = (builder *)arg;
+    chunk *ch = &b->chunks[c];
+    box_empty(&ch->lc);
+    box_empty(&ch->rc);
+    ch->left = partition(b->prims + b->first + c * CHUNK_PRIMS, chunk_len(b, c), &b->s, &b->cbox,
+                         b->scale, &ch->lc, &ch->rc);
+}
+
+/* Chunk c's left part and right part to their places in spare: all the
+ * chunks' left parts in chunk order, then all their right parts. */
+static void gather_job(void *arg, size_t c)
+{
+    builder *b = (builder *)arg;
+    const chunk *ch = &b->chunks[c];
+    const prim *src = b->prims + b->first + c * CHUNK_PRIMS;
+    size_t len = chunk_len(b, c), lpos = 0, rpos = b->left_total, k;
+    for (k = 0; k < c; k++) {
+        lpos += b->chunks[k].left;
+        rpos += chunk_len(b, k) - b->chunks[k].left;
+    }
+    memcpy(b->spare + lpos, src, ch->left * sizeof *src);
+    memcpy(b->spare + rpos, src + ch->left, (len - ch->left) * sizeof *src);
+}
+
+static void copy_back_job(void *arg, size_t c)
+{
+    builder *b = (builder *)arg;
+    size_t start = c * CHUNK_PRIMS;
+    memcpy(b->prims + b->first + start, b->spare + start, chunk_len(b, c) * sizeof *b->prims);
+}
+
+static void task_job(void *arg, size_t j)
+{
+    builder *b = (builder *)arg;
+    task *t = &b->tasks[b->order[j]];
+    t->nodes = b->scratch + 2 * t->first;
+    t->node_count = 0;
+    build_subtree(t, b->prims, t->first, t->n, &t->box, &t->cbox, t->depth, b->costs == NULL);
+}
+
+static void items_job(void *arg, size_t c)
+{
+    builder *b = (builder *)arg;
+    size_t i, start = c * CHUNK_PRIMS, end = start + chunk_len(b, c);
+    for (i = start; i < end; i++)
+        b->items[i] = b->prims[i].id;
+}
+
+static size_t chunks_of(size_t n) { return (n + CHUNK_PRIMS - 1) / CHUNK_PRIMS; }
+
+static size_t new_top(builder *b)
+{
+    if (b->top_count == b->top_capacity) {
+        size_t cap = b->top_capacity ? 2 * b->top_capacity : 64;
+        top_node *p = rt__realloc_array(b->top, cap, sizeof *p);
+        if (p == NULL)
+            return (size_t)-1;
+        b->top = p;
+        b->top_capacity = cap;
+    }
+    memset(&b->top[b->top_count], 0, sizeof *b->top);
+    b->top[b->top_count].task = NO_TASK;
+    return b->top_count++;
+}
+
+/* The top over prims[first .. first+n); returns 0 when out of memory. */
+static int build_top(builder *b, size_t first, size_t n, const box3 *box, const box3 *cbox,
+                     int depth)
+{
+    size_t id = new_top(b), mid, c, nc = chunks_of(n);
+    box3 lb, rb, lc, rc;
+    if (id == (size_t)-1)
+        return 0;
+    if (n <= TASK_PRIMS) {
+        task *t;
+        if (b->task_count == b->task_capacity) {
+            size_t cap = b->task_capacity ? 2 * b->task_capacity : 64;
+            task *p = rt__realloc_array(b->tasks, cap, sizeof *p);
+            if (p == NULL)
+                return 0;
+            b->tasks = p;
+            b->task_capacity = cap;
+        }
+        t = &b->tasks[b->task_count];
+        t->first = first;
+        t->n = n;
+        t->box = *box;
+        t->cbox = *cbox;
+        t->depth = depth;
+        t->node_count = 0;
+        b->top[id].task = b->task_count++;
+        return 1;
+    }
+    b->first = first;
+    b->count = n;
+    b->cbox = *cbox;
+    bin_scales(cbox, b->scale);
+    pool_run(&b->pool, bin_job, b, nc);
+    for (c = 1; c < nc; c++)
+        bins_merge(&b->chunks[0].B, &b->chunks[c].B);
+    bins_costs(&b->chunks[0].B, b->costs == NULL);
+    choose_split(&b->chunks[0].B, box, n, depth, &b->s);
+    box_empty(&lc);
+    box_empty(&rc);
+    if (b->s.bin == BINS) {   /* (n > TASK_PRIMS: never a leaf) */
+        mid = n / 2;
+        box_empty(&lb);
+        box_empty(&rb);
+        bounds_of(b->prims + first, mid, &lb, &lc);
+        bounds_of(b->prims + first + mid, n - mid, &rb, &rc);
+    } else {
+        pool_run(&b->pool, partition_job, b, nc);
+        mid = 0;
+        for (c = 0; c < nc; c++) {
+            mid += b->chunks[c].left;
+            box_grow(&lc, b->chunks[c].lc.lo, b->chunks[c].lc.hi);
+            box_grow(&rc, b->chunks[c].rc.lo, b->chunks[c].rc.hi);
+        }
+        b->left_total = mid;
+        pool_run(&b->pool, gather_job, b, nc);
+        pool_run(&b->pool, copy_back_job, b, nc);
+        lb = b->s.lbox;
+        rb = b->s.rbox;
+    }
+    b->top[id].node.count = 0;
+    b->top[id].node.axis = (uint16_t)b->s.axis;
+    set_box(&b->top[id].node, box);
+    if (!build_top(b, first, mid, &lb, &lc, depth + 1))
+        return 0;
+    b->top[id].node.index = (uint32_t)b->top_count;
+    return build_top(b, first + mid, n - mid, &rb, &rc, depth + 1);
+}
+
+static void free_builder(builder *b)
+{
+    rt__free(b->prims);
+    rt__free(b->scratch);
+    rt__free(b->top);
+    rt__free(b->tasks);
+    rt__free(b->order);
+    rt__free(b->chunks);
+}
+
+/* Sorts the task order biggest first (insertion sort on a few dozen; the
+ * order only balances the threads, the tree does not depend on it). */
+static void order_tasks(builder *b)
+{
+    size_t i, j;
+    for (i = 0; i < b->task_count; i++) {
+        size_t t = i;
+        for (j = i; j > 0 && b->tasks[b->order[j - 1]].n < b->tasks[t].n; j--)
+            b->order[j] = b->order[j - 1];
+        b->order[j] = t;
+    }
+}
+
+rt_status rt__bvh_build_threads(rt__bvh *bvh, const rt_box *boxes, const float *costs,
+                                size_t n, int threads)
 {
     builder b;
-    size_t i;
-    int ok;
+    box3 box, cbox;
+    size_t i, c, total;
+    rt__bvh_node *out;
     memset(bvh, 0, sizeof *bvh);
     if (n == 0)
         return RT_OK;
     if (n > UINT32_MAX / 2)
         return RT_ERR_OUT_OF_MEMORY;
     memset(&b, 0, sizeof b);
+    b.boxes = boxes;
+    b.costs = costs;
+    b.n = n;
+    b.pool.threads = 1;
     b.prims = rt__realloc_array(NULL, n, sizeof *b.prims);
+    b.scratch = rt__realloc_array(NULL, 2 * n, sizeof *b.scratch);
+    b.chunks = rt__realloc_array(NULL, chunks_of(n), sizeof *b.chunks);
     bvh->items = rt__realloc_array(NULL, n, sizeof *bvh->items);
-    b.node_capacity = n + 1;
-    b.nodes = rt__realloc_array(NULL, b.node_capacity, sizeof *b.nodes);
-    if (b.prims == NULL || bvh->items == NULL || b.nodes == NULL)
+    if (b.prims == NULL || b.scratch == NULL || b.chunks == NULL || bvh->items == NULL)
         goto fail;
-    for (i = 0; i < n; i++) {
-        prim *p = &b.prims[i];
-        double lo[3] = {boxes[i].lo.x, boxes[i].lo.y, boxes[i].lo.z};
-        double hi[3] = {boxes[i].hi.x, boxes[i].hi.y, boxes[i].hi.z};
-        int a;
-        for (a = 0; a < 3; a++) {
-            p->lo[a] = round_down(lo[a]);
-            p->hi[a] = round_up(hi[a]);
-            p->c[a] = (float)(0.5 * (lo[a] + hi[a]));
-        }
-        p->id = (uint32_t)i;
+    /* (prim and node are both 32 bytes of floats and integers: the scratch
+     * nodes hold the top's spare prims until the tasks run) */
+    b.spare = (prim *)(void *)b.scratch;
+    b.items = bvh->items;
+    if (n > TASK_PRIMS)
+        pool_start(&b.pool, threads);
+    b.first = 0;
+    b.count = n;
+    pool_run(&b.pool, setup_job, &b, chunks_of(n));
+    box_empty(&box);
+    box_empty(&cbox);
+    for (c = 0; c < chunks_of(n); c++) {
+        box_grow(&box, b.chunks[c].box.lo, b.chunks[c].box.hi);
+        box_grow(&cbox, b.chunks[c].cbox.lo, b.chunks[c].cbox.hi);
     }
-    ok = build(&b, 0, n, 0);
-    if (!ok)
+    if (!build_top(&b, 0, n, &box, &cbox, 0))
         goto fail;
-    for (i = 0; i < n; i++)
-        bvh->items[i] = b.prims[i].id;
+    b.order = rt__realloc_array(NULL, b.task_count, sizeof *b.order);
+    if (b.order == NULL)
+        goto fail;
+    order_tasks(&b);
+    pool_run(&b.pool, task_job, &b, b.task_count);
+    b.first = 0;
+    b.count = n;
+    pool_run(&b.pool, items_job, &b, chunks_of(n));
+    pool_stop(&b.pool);
+
+    /* the final array, depth first: top nodes and the tasks' slices */
+    total = 0;
+    for (i = 0; i < b.top_count; i++) {
+        b.top[i].at = total;
+        total += b.top[i].task == NO_TASK ? 1 : b.tasks[b.top[i].task].node_count;
+    }
     rt__free(b.prims);
     b.prims = NULL;
-    {   /* the exact node array: the builder's has an unused tail */
-        rt__bvh_node *p = rt__realloc_array(NULL, b.node_count, sizeof *p);
-        if (p == NULL)
-            goto fail;
-        memcpy(p, b.nodes, b.node_count * sizeof *p);
-        rt__free(b.nodes);
-        b.nodes = p;
+    out = rt__realloc_array(NULL, total, sizeof *out);
+    if (out == NULL)
+        goto fail;
+    for (i = 0; i < b.top_count; i++) {
+        const top_node *t = &b.top[i];
+        if (t->task == NO_TASK) {
+            out[t->at] = t->node;
+            out[t->at].index = (uint32_t)b.top[t->node.index].at;
+        } else {
+            const task *k = &b.tasks[t->task];
+            rt__bvh_node *o = out + t->at;
+            size_t j;
+            memcpy(o, k->nodes, k->node_count * sizeof *o);
+            for (j = 0; j < k->node_count; j++)
+                if (o[j].count == 0)
+                    o[j].index += (uint32_t)t->at;
+        }
     }
-    bvh->nodes = b.nodes;
-    bvh->node_count = b.node_count;
+    free_builder(&b);
+    bvh->nodes = out;
+    bvh->node_count = total;
     bvh->item_count = n;
     return RT_OK;
 fail:
-    rt__free(b.prims);
-    rt__free(b.nodes);
+    pool_stop(&b.pool);
+    free_builder(&b);
     rt__free(bvh->items);
     memset(bvh, 0, sizeof *bvh);
     return RT_ERR_OUT_OF_MEMORY;
+}
+
+rt_status rt__bvh_build(rt__bvh *bvh, const rt_box *boxes, const float *costs, size_t n)
+{
+    return rt__bvh_build_threads(bvh, boxes, costs, n, 0);
 }
 
 void rt__bvh_node_from_box(rt__bvh_node *n, const rt_box *box)

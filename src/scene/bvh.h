@@ -25,8 +25,20 @@ typedef struct rt__bvh {
 /* Deepest tree the builder makes (traversal stacks are this big). */
 #define RT_BVH_MAX_DEPTH 64
 
-/* Builds over boxes[0..n).  On failure (out of memory) *bvh is empty. */
-RT_INTERNAL rt_status rt__bvh_build(rt__bvh *bvh, const rt_box *boxes, size_t n);
+/* Most items in a leaf. */
+#ifndef RT_BVH_MAX_LEAF
+#define RT_BVH_MAX_LEAF 8
+#endif
+
+/* Builds over boxes[0..n), on one thread per online core (when built with
+ * threads).  costs[i] is the cost of testing item i relative to a sphere
+ * test (positive; NULL: all 1).  The tree does not depend on the number of
+ * threads.  On failure (out of memory) *bvh is empty. */
+RT_INTERNAL rt_status rt__bvh_build(rt__bvh *bvh, const rt_box *boxes, const float *costs,
+                                    size_t n);
+/* The same on at most `threads` threads (0: one per online core). */
+RT_INTERNAL rt_status rt__bvh_build_threads(rt__bvh *bvh, const rt_box *boxes, const float *costs,
+                                            size_t n, int threads);
 RT_INTERNAL void rt__bvh_release(rt__bvh *bvh);
 /* A leaf-less node holding `box` rounded outward (infinite sides stay
  * infinite), for a single slab test with rt__bvh_enter. */

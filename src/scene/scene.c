@@ -198,7 +198,7 @@ static rt_status build_acceleration(rt_scene *s)
             loose[nl++] = s->objects[i];
         nb = 0;
     } else {
-        st = rt__bvh_build(&bvh, boxes, nb);
+        st = rt__bvh_build(&bvh, boxes, NULL, nb);
         if (st == RT_OK) {
             ordered = rt__realloc_array(NULL, nb, sizeof *ordered);
             if (ordered == NULL)
