@@ -28,10 +28,28 @@
 
 #define BINS 16
 /* SAH cost of a node visit relative to one sphere test (the costs given to
- * rt__bvh_build are relative to the same test).  See the table below. */
-#ifndef COST_TRAVERSE
-#define COST_TRAVERSE 1.0
-#endif
+ * rt__bvh_build are relative to the same test): TRAVERSE_SMALL for trees of
+ * up to 2^TRAVERSE_SMALL_LOG2 items, TRAVERSE_LARGE from 2^TRAVERSE_LARGE_LOG2
+ * items on, linear in log2(n) between.  A visit costs more the less of the
+ * node array the caches hold: in instructions a visit is about a third of a
+ * sphere test (callgrind: ~40 against ~130), and while the nodes fit in the
+ * caches that is its cost, so bigger leaves only add sphere tests; at 10^6
+ * the visits miss the caches and a node costs as much time as 2.5 sphere
+ * tests, so leaves of ~3 spheres are as fast and the nodes a third the size.
+ * Measured (bench/spheres.c, 1920x1080 primary rays, 1 thread, Mrays/s of
+ * the fastest of 5 runs, best of 3 to 4 interleaved rounds on a busy
+ * 2-core machine; nodes bytes per sphere at 10^6):
+ *   traverse  max leaf  B/sphere   10^4    10^6   (old builder: 50.5 B,
+ *     1.0        8        50.5     6.11    3.56    6.01 and 3.63 Mrays/s)
+ *     2.0        8        25.3     5.85    3.57
+ *     2.5        8        19.9     5.60    3.59
+ *     3.0        8        16.1     5.36     -
+ *   (instructions per ray at 10^4: 2002, 2136, 2231, 2343; 10^6: 2436 at
+ *   1.0, 2683 at 2.5: the time follows them where the nodes are cached) */
+#define TRAVERSE_SMALL 1.0
+#define TRAVERSE_LARGE 2.5
+#define TRAVERSE_SMALL_LOG2 15   /* 2^15 items: ~1.5 MB of nodes, an L2   */
+#define TRAVERSE_LARGE_LOG2 19   /* 2^19 items: ~10 MB of nodes at 2.5    */
 /* Subtrees of at most TASK_PRIMS prims are built by one thread each (small
  * enough for a few dozen tasks at 10^6 to balance the threads, big enough
  * that the top, split chunk-wise, is only a few levels); top nodes are
@@ -194,7 +212,8 @@ static void bins_merge(bins *into, const bins *from)
  * sweeps skip empty bins: a split at an empty bin has the same two sides as
  * the split at the next bin up, which the sweep (upwards ties win) sees
  * first. */
-static void choose_split(const bins *B, const box3 *box, size_t n, int depth, split *s)
+static void choose_split(const bins *B, const box3 *box, size_t n, int depth, double traverse,
+                         split *s)
 {
     double area = box_area(box), leaf_cost = 0, best = INFINITY;
     int a, k;
@@ -224,7 +243,7 @@ static void choose_split(const bins *B, const box3 *box, size_t n, int depth, sp
                 double cost;
                 box_grow(&acc, B->box[a][at[j]].lo, B->box[a][at[j]].hi);
                 rc += B->cost[a][at[j]];
-                cost = COST_TRAVERSE +
+                cost = traverse +
                        (left_area[j - 1] * left_cost[j - 1] + box_area(&acc) * rc) / area;
                 if (cost < best) {
                     best = cost;
@@ -241,12 +260,89 @@ static void choose_split(const bins *B, const box3 *box, size_t n, int depth, sp
             box_grow(k < s->bin ? &s->lbox : &s->rbox, B->box[s->axis][k].lo,
                      B->box[s->axis][k].hi);
     }
-    if (n <= RT_BVH_MAX_LEAF && !(best < leaf_cost)) {
+    if (n <= RT_BVH_MAX_LEAF && (!(best < leaf_cost) || depth >= RT_BVH_MAX_DEPTH / 2)) {
         s->axis = -1;
     } else if (n > RT_BVH_MAX_LEAF && (s->axis < 0 || depth >= RT_BVH_MAX_DEPTH / 2)) {
         s->axis = 0;
         s->bin = BINS;
     }
+}
+
+/* Nodes of at most SMALL_PRIMS items (most of the nodes) skip the bins:
+ * exact SAH over the centres sorted on each axis, which for so few items
+ * costs less than emptying and sweeping 3 x BINS bins (and is no worse). */
+#define SMALL_PRIMS 16
+
+/* The choice of choose_split for n <= SMALL_PRIMS items: p is left in the
+ * chosen axis' order and the left child's count is returned (s->bin is
+ * BINS for the count split, else 0). */
+static size_t small_split(prim *p, size_t n, const box3 *box, int depth, double traverse,
+                          split *s)
+{
+    float cen[SMALL_PRIMS][3];
+    unsigned char ord[3][SMALL_PRIMS];
+    box3 lbox[SMALL_PRIMS], acc;
+    double area = box_area(box), best = INFINITY, leaf_cost = 0, pre[SMALL_PRIMS], rc;
+    size_t i, j, best_j = 0;
+    int a;
+    s->axis = -1;
+    s->bin = 0;
+    if (depth >= RT_BVH_MAX_DEPTH / 2) {
+        if (n <= RT_BVH_MAX_LEAF)
+            return 0;
+        s->axis = 0;
+        s->bin = BINS;
+        return n / 2;
+    }
+    for (i = 0; i < n; i++) {
+        centroid(&p[i], cen[i]);
+        leaf_cost += p[i].cost;
+    }
+    for (a = 0; a < 3; a++) {
+        unsigned char *o = ord[a];
+        for (i = 0; i < n; i++) {   /* insertion sort: stable, NaN stays put */
+            for (j = i; j > 0 && cen[o[j - 1]][a] > cen[i][a]; j--)
+                o[j] = o[j - 1];
+            o[j] = (unsigned char)i;
+        }
+        box_empty(&acc);
+        for (j = 0; j + 1 < n; j++) {
+            box_grow(&acc, p[o[j]].lo, p[o[j]].hi);
+            lbox[j] = acc;
+            pre[j] = (j > 0 ? pre[j - 1] : 0) + p[o[j]].cost;
+        }
+        box_empty(&acc);
+        rc = 0;
+        for (j = n - 1; j > 0; j--) {
+            double cost;
+            box_grow(&acc, p[o[j]].lo, p[o[j]].hi);
+            rc += p[o[j]].cost;
+            cost = traverse + (box_area(&lbox[j - 1]) * pre[j - 1] + box_area(&acc) * rc) / area;
+            if (cost < best) {
+                best = cost;
+                best_j = j;
+                s->axis = a;
+                s->lbox = lbox[j - 1];
+                s->rbox = acc;
+            }
+        }
+    }
+    if (n <= RT_BVH_MAX_LEAF && !(best < leaf_cost)) {
+        s->axis = -1;
+        return 0;
+    }
+    if (s->axis < 0) {         /* no finite cost (infinite boxes) */
+        s->axis = 0;
+        s->bin = BINS;
+        return n / 2;
+    }
+    {
+        prim tmp[SMALL_PRIMS];
+        for (i = 0; i < n; i++)
+            tmp[i] = p[ord[s->axis][i]];
+        memcpy(p, tmp, n * sizeof *p);
+    }
+    return best_j;
 }
 
 /* Partitions p[0..n) in place, the items whose centre falls in a bin below
@@ -381,6 +477,7 @@ typedef struct task {
     size_t first, n;         /* prims[first .. first+n)                       */
     box3 box, cbox;
     int depth;
+    double traverse;         /* the SAH cost of a node visit                  */
     rt__bvh_node *nodes;     /* its slice of the scratch array (2n - 1 fit)   */
     size_t node_count;       /* local indices; leaves index the prims          */
 } task;
@@ -405,21 +502,25 @@ static void build_subtree(task *t, prim *prims, size_t first, size_t n, const bo
     float scale[3];
     set_box(node, box);
     node->axis = 0;
-    {
+    box_empty(&lc);
+    box_empty(&rc);
+    if (n <= SMALL_PRIMS) {
+        /* (the children's centre boxes are not needed: they are small) */
+        mid = small_split(p, n, box, depth, t->traverse, &s);
+    } else {
         bins B;
         bins_empty(&B);
         bin_scales(cbox, scale);
         bins_add(&B, p, n, cbox, scale, unit_costs);
         bins_costs(&B, unit_costs);
-        choose_split(&B, box, n, depth, &s);
+        choose_split(&B, box, n, depth, t->traverse, &s);
+        mid = 0;
     }
     if (s.axis < 0) {
         node->index = (uint32_t)first;
         node->count = (uint16_t)n;
         return;
     }
-    box_empty(&lc);
-    box_empty(&rc);
     if (s.bin == BINS) {
         mid = n / 2;
         box_empty(&lb);
@@ -427,7 +528,8 @@ static void build_subtree(task *t, prim *prims, size_t first, size_t n, const bo
         bounds_of(p, mid, &lb, &lc);
         bounds_of(p + mid, n - mid, &rb, &rc);
     } else {
-        mid = partition(p, n, &s, cbox, scale, &lc, &rc);
+        if (n > SMALL_PRIMS)
+            mid = partition(p, n, &s, cbox, scale, &lc, &rc);
         lb = s.lbox;
         rb = s.rbox;
     }
@@ -594,6 +696,7 @@ typedef struct builder {
     const rt_box *boxes;
     const float *costs;
     size_t n;
+    double traverse;         /* the SAH cost of a node visit                   */
     prim *prims, *spare;     /* spare: scratch prims (aliases the node scratch) */
     rt__bvh_node *scratch;   /* 2n nodes: the tasks' slices                     */
     uint32_t *items;
@@ -695,6 +798,13 @@ static void items_job(void *arg, size_t c)
         b->items[i] = b->prims[i].id;
 }
 
+static double traverse_cost(size_t n)
+{
+    double f = (log2((double)n) - TRAVERSE_SMALL_LOG2) / (TRAVERSE_LARGE_LOG2 - TRAVERSE_SMALL_LOG2);
+    f = f < 0 ? 0 : f > 1 ? 1 : f;
+    return TRAVERSE_SMALL + f * (TRAVERSE_LARGE - TRAVERSE_SMALL);
+}
+
 static size_t chunks_of(size_t n) { return (n + CHUNK_PRIMS - 1) / CHUNK_PRIMS; }
 
 static size_t new_top(builder *b)
@@ -736,6 +846,7 @@ static int build_top(builder *b, size_t first, size_t n, const box3 *box, const 
         t->box = *box;
         t->cbox = *cbox;
         t->depth = depth;
+        t->traverse = b->traverse;
         t->node_count = 0;
         b->top[id].task = b->task_count++;
         return 1;
@@ -748,7 +859,7 @@ static int build_top(builder *b, size_t first, size_t n, const box3 *box, const 
     for (c = 1; c < nc; c++)
         bins_merge(&b->chunks[0].B, &b->chunks[c].B);
     bins_costs(&b->chunks[0].B, b->costs == NULL);
-    choose_split(&b->chunks[0].B, box, n, depth, &b->s);
+    choose_split(&b->chunks[0].B, box, n, depth, b->traverse, &b->s);
     box_empty(&lc);
     box_empty(&rc);
     if (b->s.bin == BINS) {   /* (n > TASK_PRIMS: never a leaf) */
@@ -819,6 +930,7 @@ rt_status rt__bvh_build_threads(rt__bvh *bvh, const rt_box *boxes, const float *
     b.boxes = boxes;
     b.costs = costs;
     b.n = n;
+    b.traverse = traverse_cost(n);
     b.pool.threads = 1;
     b.prims = rt__realloc_array(NULL, n, sizeof *b.prims);
     b.scratch = rt__realloc_array(NULL, 2 * n, sizeof *b.scratch);

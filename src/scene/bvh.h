@@ -26,9 +26,7 @@ typedef struct rt__bvh {
 #define RT_BVH_MAX_DEPTH 64
 
 /* Most items in a leaf. */
-#ifndef RT_BVH_MAX_LEAF
 #define RT_BVH_MAX_LEAF 8
-#endif
 
 /* Builds over boxes[0..n), on one thread per online core (when built with
  * threads).  costs[i] is the cost of testing item i relative to a sphere
