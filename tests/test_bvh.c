@@ -3,6 +3,7 @@
 #include "test_util.h"
 #include "rt/rt.h"
 #include "scene/bvh.h"
+#include "fail_alloc.h"
 
 static uint64_t rng = 99;
 static double uniform(double lo, double hi)
@@ -192,12 +193,56 @@ static void bvh_is_the_same_for_any_thread_count(void **state)
     free(costs);
 }
 
+/* Out of memory at every allocation of a threaded build (a chunked top and
+ * two subtree tasks): RT_ERR_OUT_OF_MEMORY, nothing leaked, and the tree of
+ * the run that succeeds is the one of a single thread. */
+static void bvh_threaded_build_survives_every_allocation_failure(void **state)
+{
+    enum { N = 40000 };
+    rt_box *boxes = malloc(sizeof *boxes * N);
+    fail_alloc fa;
+    rt__bvh ref, bvh;
+    long total, k;
+    size_t i;
+    (void)state;
+    for (i = 0; i < N; i++) {
+        double x = uniform(-100, 100), y = uniform(-100, 100), z = uniform(-100, 100);
+        boxes[i].lo = rt_vec3_make(x - 1, y - 1, z - 1);
+        boxes[i].hi = rt_vec3_make(x + 1, y + 1, z + 1);
+    }
+    memset(&fa, 0, sizeof fa);
+    assert_int_equal(rt_set_allocator(fail_alloc_fn, &fa), RT_OK);
+    fail_alloc_arm(&fa, 0);
+    assert_int_equal(rt__bvh_build_threads(&ref, boxes, NULL, N, 1), RT_OK);
+    fail_alloc_arm(&fa, 0);
+    assert_int_equal(rt__bvh_build_threads(&bvh, boxes, NULL, N, 2), RT_OK);
+    total = fa.requests;
+    assert_true(total > 4);
+    rt__bvh_release(&bvh);
+    for (k = 1; k <= total; k++) {
+        fail_alloc_arm(&fa, k);
+        assert_int_equal(rt__bvh_build_threads(&bvh, boxes, NULL, N, 2), RT_ERR_OUT_OF_MEMORY);
+        assert_true(bvh.nodes == NULL && bvh.items == NULL && bvh.node_count == 0);
+        assert_int_equal(fa.live, 2);   /* ref's nodes and items only */
+    }
+    fail_alloc_arm(&fa, 0);
+    assert_int_equal(rt__bvh_build_threads(&bvh, boxes, NULL, N, 2), RT_OK);
+    assert_int_equal(bvh.node_count, ref.node_count);
+    assert_memory_equal(bvh.nodes, ref.nodes, ref.node_count * sizeof *ref.nodes);
+    rt__bvh_release(&bvh);
+    rt__bvh_release(&ref);
+    assert_int_equal(fa.live, 0);
+    assert_int_equal(rt_set_allocator(NULL, NULL), RT_OK);
+    free(boxes);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(bvh_closest_hit_and_shadows_match_brute_force),
         cmocka_unit_test(bvh_tree_is_well_formed),
         cmocka_unit_test(bvh_is_the_same_for_any_thread_count),
+        cmocka_unit_test(bvh_threaded_build_survives_every_allocation_failure),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -33,9 +33,9 @@
  * items on, linear in log2(n) between.  A visit costs more the less of the
  * node array the caches hold: in instructions a visit is about a third of a
  * sphere test (callgrind: ~40 against ~130), and while the nodes fit in the
- * caches that is its cost, so bigger leaves only add sphere tests; at 10^6
- * the visits miss the caches and a node costs as much time as 2.5 sphere
- * tests, so leaves of ~3 spheres are as fast and the nodes a third the size.
+ * caches that is about its cost in time too, so bigger leaves only add
+ * sphere tests (10^4: 1.0 is best); at 10^6 the visits miss the caches, and
+ * leaves of ~3 spheres (2.5) trace as fast with a third of the nodes.
  * Measured (bench/spheres.c, 1920x1080 primary rays, 1 thread, Mrays/s of
  * the fastest of 5 runs, best of 3 to 4 interleaved rounds on a busy
  * 2-core machine; nodes bytes per sphere at 10^6):
@@ -44,8 +44,10 @@
  *     2.0        8        25.3     5.85    3.57
  *     2.5        8        19.9     5.60    3.59
  *     3.0        8        16.1     5.36     -
- *   (instructions per ray at 10^4: 2002, 2136, 2231, 2343; 10^6: 2436 at
- *   1.0, 2683 at 2.5: the time follows them where the nodes are cached) */
+ *   (callgrind instructions per ray at 10^4: 2002, 2136, 2231, 2343, the
+ *   old builder 2002; at 10^6: 2436 at 1.0, 2683 at 2.5: the time follows
+ *   them only where the nodes are cached.)  One constant cannot give both
+ *   the 10^4 speed and 20 bytes at 10^6: hence the dependence on n. */
 #define TRAVERSE_SMALL 1.0
 #define TRAVERSE_LARGE 2.5
 #define TRAVERSE_SMALL_LOG2 15   /* 2^15 items: ~1.5 MB of nodes, an L2   */
@@ -281,8 +283,9 @@ static size_t small_split(prim *p, size_t n, const box3 *box, int depth, double 
 {
     float cen[SMALL_PRIMS][3];
     unsigned char ord[3][SMALL_PRIMS];
-    box3 lbox[SMALL_PRIMS], acc;
-    double area = box_area(box), best = INFINITY, leaf_cost = 0, pre[SMALL_PRIMS], rc;
+    box3 acc;
+    double area = box_area(box), best = INFINITY, leaf_cost = 0, rc;
+    double left_area[SMALL_PRIMS], pre[SMALL_PRIMS];
     size_t i, j, best_j = 0;
     int a;
     s->axis = -1;
@@ -300,15 +303,20 @@ static size_t small_split(prim *p, size_t n, const box3 *box, int depth, double 
     }
     for (a = 0; a < 3; a++) {
         unsigned char *o = ord[a];
+        float key[SMALL_PRIMS];
         for (i = 0; i < n; i++) {   /* insertion sort: stable, NaN stays put */
-            for (j = i; j > 0 && cen[o[j - 1]][a] > cen[i][a]; j--)
+            float k = cen[i][a];
+            for (j = i; j > 0 && key[j - 1] > k; j--) {
+                key[j] = key[j - 1];
                 o[j] = o[j - 1];
+            }
+            key[j] = k;
             o[j] = (unsigned char)i;
         }
         box_empty(&acc);
         for (j = 0; j + 1 < n; j++) {
             box_grow(&acc, p[o[j]].lo, p[o[j]].hi);
-            lbox[j] = acc;
+            left_area[j] = box_area(&acc);
             pre[j] = (j > 0 ? pre[j - 1] : 0) + p[o[j]].cost;
         }
         box_empty(&acc);
@@ -317,12 +325,11 @@ static size_t small_split(prim *p, size_t n, const box3 *box, int depth, double 
             double cost;
             box_grow(&acc, p[o[j]].lo, p[o[j]].hi);
             rc += p[o[j]].cost;
-            cost = traverse + (box_area(&lbox[j - 1]) * pre[j - 1] + box_area(&acc) * rc) / area;
+            cost = traverse + (left_area[j - 1] * pre[j - 1] + box_area(&acc) * rc) / area;
             if (cost < best) {
                 best = cost;
                 best_j = j;
                 s->axis = a;
-                s->lbox = lbox[j - 1];
                 s->rbox = acc;
             }
         }
@@ -338,8 +345,12 @@ static size_t small_split(prim *p, size_t n, const box3 *box, int depth, double 
     }
     {
         prim tmp[SMALL_PRIMS];
-        for (i = 0; i < n; i++)
+        box_empty(&s->lbox);
+        for (i = 0; i < n; i++) {
             tmp[i] = p[ord[s->axis][i]];
+            if (i < best_j)
+                box_grow(&s->lbox, tmp[i].lo, tmp[i].hi);
+        }
         memcpy(p, tmp, n * sizeof *p);
     }
     return best_j;
@@ -651,6 +662,8 @@ static void pool_run(pool *P, job_fn fn, void *arg, size_t jobs)
         pthread_mutex_unlock(&P->lock);
         return;
     }
+#else
+    (void)P;
 #endif
     for (j = 0; j < jobs; j++)
         fn(arg, j);
