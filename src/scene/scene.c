@@ -165,6 +165,27 @@ static int is_bounded(const rt_box *b)
     return 1;
 }
 
+/* What testing an object costs the closest-hit loop, relative to a sphere:
+ * the medians of bench/accuracy.sh (ns per call of each shape's hit routine
+ * over the oracle families, docs/accuracy.md) over the sphere's, rounded.
+ * The BVH builder weighs leaves by it, so costly shapes (tori) get small
+ * leaves and cheap ones share. */
+static float test_cost(const rt_object *o)
+{
+    switch (o->kind) {
+    case RT_SHAPE_SPHERE:           return 1.0f;
+    case RT_SHAPE_CUBE:             return 2.0f;
+    case RT_SHAPE_TAPERED_CYLINDER: return 5.0f;
+    case RT_SHAPE_PLANE:
+    case RT_SHAPE_SQUARE:
+    case RT_SHAPE_DISK:             return 0.5f;
+    case RT_SHAPE_TORUS:            return 8.0f;
+    case RT_SHAPE_BOOLEAN:          /* its operands' tests and the merge */
+        return test_cost(o->u.csg->a) + test_cost(o->u.csg->b) + 1.0f;
+    default:                        return 1.0f;
+    }
+}
+
 /* Splits the objects into the BVH's and the loose ones and reorders the
  * scene's one object array to match: BVH leaf order first, then the loose
  * objects in the order they were added (both queries walk it in that
@@ -176,10 +197,12 @@ static rt_status build_acceleration(rt_scene *s)
     rt_object **bounded = rt__realloc_array(NULL, n ? n : 1, sizeof *bounded);
     rt_object **ordered = rt__realloc_array(NULL, n ? n : 1, sizeof *ordered);
     unsigned char *in_bvh = rt__realloc_array(NULL, n ? n : 1, 1);
+    float *costs = rt__realloc_array(NULL, n ? n : 1, sizeof *costs);
     rt__bvh bvh;
     rt_status st = RT_OK;
     memset(&bvh, 0, sizeof bvh);
-    if (boxes == NULL || bounded == NULL || ordered == NULL || in_bvh == NULL) {
+    if (boxes == NULL || bounded == NULL || ordered == NULL || in_bvh == NULL ||
+        costs == NULL) {
         st = RT_ERR_OUT_OF_MEMORY;
         goto done;
     }
@@ -194,7 +217,9 @@ static rt_status build_acceleration(rt_scene *s)
     if (nb < RT_BVH_MIN_OBJECTS) {
         nb = 0;                 /* the plain loop over every object */
     } else {
-        st = rt__bvh_build(&bvh, boxes, nb);
+        for (i = 0; i < nb; i++)
+            costs[i] = test_cost(bounded[i]);
+        st = rt__bvh_build(&bvh, boxes, costs, nb);
         if (st != RT_OK)
             goto done;
         for (i = 0; i < nb; i++)
@@ -221,6 +246,7 @@ done:
     rt__free((void *)bounded);
     rt__free((void *)ordered);
     rt__free(in_bvh);
+    rt__free(costs);
     return st;
 }
 
