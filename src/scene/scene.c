@@ -340,6 +340,7 @@ rt_status rt_scene_commit(rt_scene *scene)
     size_t i, n = 0, size = 16;
     material_set set;
     rt_status st;
+    int transparency;
     if (scene == NULL)
         return RT_ERR_INVALID_ARGUMENT;
     if (scene->committed)
@@ -352,21 +353,25 @@ rt_status rt_scene_commit(rt_scene *scene)
     if (set.slot == NULL)
         return RT_ERR_OUT_OF_MEMORY;
     set.mask = size - 1;
+    /* materials first, while the objects are still in the order they were
+     * made (in memory too): once in BVH order every visit is a cache miss.
+     * Merging equal blocks changes nothing a failed commit must undo. */
+    transparency = 0;
+    for (i = 0; i < scene->object_count; i++) {
+        rt_object *o = scene->objects[i];
+        share_materials(&set, o);
+        set_world_cond(o, 1);
+        transparency |= any_transparent(o);
+        o->frozen = 1;
+    }
+    rt__free(set.slot);
     st = build_acceleration(scene);
     if (st != RT_OK) {
-        rt__free(set.slot);
+        for (i = 0; i < scene->object_count; i++)
+            scene->objects[i]->frozen = 0;
         return st;
     }
-    for (i = 0; i < scene->object_count; i++)
-        share_materials(&set, scene->objects[i]);
-    rt__free(set.slot);
-    scene->has_transparency = 0;
-    for (i = 0; i < scene->object_count; i++) {
-        scene->objects[i]->frozen = 1;
-        set_world_cond(scene->objects[i], 1);
-        if (any_transparent(scene->objects[i]))
-            scene->has_transparency = 1;
-    }
+    scene->has_transparency = transparency;
     scene->committed = 1;
     return RT_OK;
 }
