@@ -45,9 +45,9 @@ unsigned char rt__image_srgb_byte_reference(float v)
     return (unsigned char)d;
 }
 
-/* A value of the rt_transfer type that is neither enumerator is treated as
- * the default, sRGB (rt_image_to_byte has no way to report it). */
-unsigned char rt_image_to_byte(float v, rt_transfer transfer)
+/* One sample (the body of rt_image_to_byte, inlined into the row loop: a
+ * call per sample was most of the conversion's time). */
+static unsigned char sample_to_byte(float v, rt_transfer transfer)
 {
     /* !(v > 0) also catches NaN. */
     if (!(v > 0.0f))
@@ -70,10 +70,25 @@ unsigned char rt_image_to_byte(float v, rt_transfer transfer)
     return (unsigned char)floor(255.0 * (double)v + 0.5);
 }
 
+/* A value of the rt_transfer type that is neither enumerator is treated as
+ * the default, sRGB (rt_image_to_byte has no way to report it). */
+unsigned char rt_image_to_byte(float v, rt_transfer transfer)
+{
+    return sample_to_byte(v, transfer);
+}
+
+void rt__image_samples_to_bytes(const float *src, size_t n, rt_transfer transfer,
+                                unsigned char *dst)
+{
+    size_t i;
+    for (i = 0; i < n; ++i)
+        dst[i] = sample_to_byte(src[i], transfer);
+}
+
 rt_status rt_image_to_bytes(const float *rgb, int width, int height,
                             rt_transfer transfer, unsigned char *bytes)
 {
-    size_t i, n;
+    size_t n;
     rt_status st;
 
     if (bytes == NULL || !rt__image_transfer_valid(transfer))
@@ -82,7 +97,6 @@ rt_status rt_image_to_bytes(const float *rgb, int width, int height,
     if (st != RT_OK)
         return st;
     n = (size_t)width * (size_t)height * 3u;
-    for (i = 0; i < n; ++i)
-        bytes[i] = rt_image_to_byte(rgb[i], transfer);
+    rt__image_samples_to_bytes(rgb, n, transfer, bytes);
     return RT_OK;
 }

@@ -25,6 +25,10 @@
  * srgb_table.h reproduce; kept for the tests that prove it. */
 RT_IMAGE_INTERNAL unsigned char rt__image_srgb_byte_reference(float v);
 
+/* rt_image_to_byte over n samples: src[i] -> dst[i]. */
+RT_IMAGE_INTERNAL void rt__image_samples_to_bytes(const float *src, size_t n,
+                                                  rt_transfer transfer, unsigned char *dst);
+
 /* 1 if `transfer` is one of the rt_transfer enumerators. */
 RT_IMAGE_INTERNAL int rt__image_transfer_valid(rt_transfer transfer);
 

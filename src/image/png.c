@@ -60,7 +60,7 @@ static rt_status write_body(png_structp png, png_infop info, FILE *fp,
                             const float *rgb, int width, int height,
                             rt_transfer transfer, unsigned char *row)
 {
-    size_t row_len = (size_t)width * 3u, i;
+    size_t row_len = (size_t)width * 3u;
     int y;
 
     if (setjmp(png_jmpbuf(png)))
@@ -83,8 +83,7 @@ static rt_status write_body(png_structp png, png_infop info, FILE *fp,
     png_write_info(png, info);
     for (y = 0; y < height; ++y) {
         const float *src = rgb + (size_t)y * row_len;
-        for (i = 0; i < row_len; ++i)
-            row[i] = rt_image_to_byte(src[i], transfer);
+        rt__image_samples_to_bytes(src, row_len, transfer, row);
         png_write_row(png, row);
     }
     png_write_end(png, NULL);

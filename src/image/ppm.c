@@ -14,7 +14,7 @@ rt_status rt_image_write_ppm(const char *path, const float *rgb, int width,
                              int height, rt_transfer transfer)
 {
     unsigned char *row;
-    size_t row_len, i;
+    size_t row_len;
     FILE *fp;
     rt_status st;
     int y;
@@ -39,8 +39,7 @@ rt_status rt_image_write_ppm(const char *path, const float *rgb, int width,
         st = RT_ERR_IO;
     for (y = 0; st == RT_OK && y < height; ++y) {
         const float *src = rgb + (size_t)y * row_len;
-        for (i = 0; i < row_len; ++i)
-            row[i] = rt_image_to_byte(src[i], transfer);
+        rt__image_samples_to_bytes(src, row_len, transfer, row);
         if (fwrite(row, 1, row_len, fp) != row_len)
             st = RT_ERR_IO;
     }
