@@ -125,6 +125,8 @@ static rt_scene *build_scene(long n, const double *c, double r, int kind,
     long i;
     int k;
     check(rt_scene_create(&scene), "rt_scene_create");
+    /* commit builds on every core, like Embree's default device */
+    check(rt_scene_set_build_threads(scene, 0), "rt_scene_set_build_threads");
     check(rt_scene_set_background(scene, rt_color_make(0.10, 0.10, 0.15)), "background");
     if (kind == SCENE_POV) {
         rt_light light;

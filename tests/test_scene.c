@@ -166,6 +166,74 @@ static void scene_commit_shares_equal_materials(void **state)
     rt_scene_destroy(s);
 }
 
+/* many spheres on a jittered grid, built with `threads` */
+static rt_scene *sphere_field(int threads)
+{
+    rt_scene *s = NULL;
+    unsigned long long seed = 12345;
+    int i;
+    assert_int_equal(rt_scene_create(&s), RT_OK);
+    assert_int_equal(rt_scene_set_build_threads(s, threads), RT_OK);
+    for (i = 0; i < 40000; i++) {
+        double j[3];
+        int k;
+        for (k = 0; k < 3; k++) {
+            seed = seed * 6364136223846793005ULL + 1442695040888963407ULL;
+            j[k] = (double)(seed >> 11) / 9007199254740992.0;
+        }
+        assert_int_equal(rt_scene_add_object(s, sphere_at(i % 40 + j[0], (i / 40) % 40 + j[1],
+                                                          i / 1600 + j[2], 0.3)), RT_OK);
+    }
+    assert_int_equal(rt_scene_commit(s), RT_OK);
+    return s;
+}
+
+static void scene_build_threads_give_the_same_answers(void **state)
+{
+    rt_scene *one = sphere_field(1), *all = sphere_field(0), *two = sphere_field(2);
+    int i, hits = 0;
+    (void)state;
+    for (i = 0; i < 2000; i++) {
+        rt_ray r = rt_ray_make(rt_vec3_make(-5, 20, -5),
+                               rt_vec3_make(1 + (i % 7) * 0.5, 0.013 * (i % 31) - 0.2,
+                                            1 + (i / 7) * 0.01));
+        rt_hitinfo a, b, c;
+        int fa, fb, fc;
+        assert_int_equal(rt_scene_closest_hit(one, &r, &a, &fa), RT_OK);
+        assert_int_equal(rt_scene_closest_hit(all, &r, &b, &fb), RT_OK);
+        assert_int_equal(rt_scene_closest_hit(two, &r, &c, &fc), RT_OK);
+        assert_int_equal(fa, fb);
+        assert_int_equal(fa, fc);
+        if (fa) {
+            assert_true(a.t == b.t && a.t == c.t);
+            assert_true(a.normal.x == b.normal.x && a.normal.y == b.normal.y &&
+                        a.normal.z == b.normal.z);
+            assert_true(a.normal.x == c.normal.x && a.normal.y == c.normal.y &&
+                        a.normal.z == c.normal.z);
+            hits++;
+        }
+    }
+    assert_true(hits > 1000);
+    rt_scene_destroy(one);
+    rt_scene_destroy(all);
+    rt_scene_destroy(two);
+}
+
+static void scene_build_threads_are_checked(void **state)
+{
+    rt_scene *s = scene_of_two_spheres();
+    rt_scene *t = NULL;
+    (void)state;
+    assert_int_equal(rt_scene_set_build_threads(s, 2), RT_ERR_SCENE_COMMITTED);
+    assert_int_equal(rt_scene_set_build_threads(NULL, 1), RT_ERR_INVALID_ARGUMENT);
+    assert_int_equal(rt_scene_create(&t), RT_OK);
+    assert_int_equal(rt_scene_set_build_threads(t, -1), RT_ERR_INVALID_ARGUMENT);
+    assert_int_equal(rt_scene_set_build_threads(t, RT_MAX_THREADS + 1), RT_ERR_INVALID_ARGUMENT);
+    assert_int_equal(rt_scene_set_build_threads(t, RT_MAX_THREADS), RT_OK);
+    rt_scene_destroy(t);
+    rt_scene_destroy(s);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -177,6 +245,8 @@ int main(void)
         cmocka_unit_test(scene_committed_scene_and_objects_are_frozen),
         cmocka_unit_test(scene_bad_lights_and_colours_are_refused),
         cmocka_unit_test(scene_commit_shares_equal_materials),
+        cmocka_unit_test(scene_build_threads_give_the_same_answers),
+        cmocka_unit_test(scene_build_threads_are_checked),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

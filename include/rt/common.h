@@ -54,6 +54,10 @@ typedef enum rt_status {
     RT_ERR_SCENE_FILE         /* a scene file has an error (see its message)  */
 } rt_status;
 
+/* Most threads one call may use (rt_render's `threads`,
+ * rt_scene_set_build_threads). */
+#define RT_MAX_THREADS 256
+
 /* A short English description of `status`; never NULL.  The string is
  * static: the caller must not free it. Unknown values give "unknown status". */
 RT_API const char *rt_status_string(rt_status status);

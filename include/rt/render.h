@@ -73,7 +73,6 @@ RT_API void rt_render_options_init(rt_render_options *opts, int width, int heigh
  * (the progress callback asked to stop: finished tiles are in the buffer,
  * the others untouched), RT_ERR_OUT_OF_MEMORY.
  */
-#define RT_MAX_THREADS 256
 RT_API rt_status rt_render(const rt_scene *scene, const rt_camera *cam,
                            const rt_render_options *opts, float *rgb);
 

@@ -58,6 +58,14 @@ RT_API rt_status rt_scene_set_background(rt_scene *scene, rt_color background);
 #define RT_MAX_TRACE_DEPTH 64
 RT_API rt_status rt_scene_set_trace_limits(rt_scene *scene, int max_depth, double min_weight);
 
+/* Threads rt_scene_commit may use to build the BVH: 1 (default) the
+ * caller's thread only; 0 one per online core; n at most n (POSIX threads,
+ * joined before commit returns; without thread support in the build, 1).
+ * The BVH, and so every query's answer, is the same for any value.
+ * Errors: RT_ERR_INVALID_ARGUMENT (threads < 0 or > RT_MAX_THREADS),
+ * RT_ERR_SCENE_COMMITTED. */
+RT_API rt_status rt_scene_set_build_threads(rt_scene *scene, int threads);
+
 /* Freezes the scene for tracing (see above).  Committing twice is RT_OK. */
 RT_API rt_status rt_scene_commit(rt_scene *scene);
 

@@ -19,6 +19,7 @@ rt_status rt_scene_create(rt_scene **out)
     s->lights = NULL;
     s->max_depth = 5;
     s->min_weight = 1.0 / 255;
+    s->build_threads = 1;
     *out = s;
     return RT_OK;
 }
@@ -153,6 +154,16 @@ rt_status rt_scene_set_trace_limits(rt_scene *scene, int max_depth, double min_w
     return RT_OK;
 }
 
+rt_status rt_scene_set_build_threads(rt_scene *scene, int threads)
+{
+    if (scene == NULL || threads < 0 || threads > RT_MAX_THREADS)
+        return RT_ERR_INVALID_ARGUMENT;
+    if (scene->committed)
+        return RT_ERR_SCENE_COMMITTED;
+    scene->build_threads = threads;
+    return RT_OK;
+}
+
 /* Bounds the BVH can hold: finite in its single-precision boxes.  Anything
  * else (planes, objects beyond 3e38) is tested outside the BVH. */
 static int is_bounded(const rt_box *b)
@@ -219,7 +230,7 @@ static rt_status build_acceleration(rt_scene *s)
     } else {
         for (i = 0; i < nb; i++)
             costs[i] = test_cost(bounded[i]);
-        st = rt__bvh_build(&bvh, boxes, costs, nb);
+        st = rt__bvh_build_threads(&bvh, boxes, costs, nb, s->build_threads);
         if (st != RT_OK)
             goto done;
         for (i = 0; i < nb; i++)

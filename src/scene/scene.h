@@ -20,6 +20,7 @@ struct rt_scene {
     rt_color ambient;
     rt_color background;
     int max_depth;         /* see rt_scene_set_trace_limits                 */
+    int build_threads;     /* see rt_scene_set_build_threads                */
     double min_weight;
     /* built at commit */
     rt__bvh bvh;                /* over bvh_objects, when used                */

@@ -210,7 +210,10 @@ int main(int argc, char **argv)
         rc = 2;
         goto release;
     }
-    st = rt_scene_commit(sc.scene);
+    /* the BVH build uses the render's threads too (same tree either way) */
+    st = rt_scene_set_build_threads(sc.scene, threads);
+    if (st == RT_OK)
+        st = rt_scene_commit(sc.scene);
     t2 = now();
     if (st != RT_OK) {
         fprintf(stderr, "rt-render: %s: cannot prepare the scene: %s\n", scene_path, rt_status_string(st));
