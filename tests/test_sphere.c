@@ -137,6 +137,31 @@ static void sphere_rare_cases_take_the_complete_routine(void **state)
     assert_ulps(h[1].t, 1.0 + 1e-150, 1);
 }
 
+/* |c|² below DBL_MIN or above DBL_MAX (an object scaled by ~1e160 or
+ * ~1e-160 gives such generic directions): the same hits, t scaled exactly */
+static void sphere_tiny_and_huge_directions_still_hit(void **state)
+{
+    rt_hitinfo h[2];
+    rt_ray r = ray(0, 0, -5, 0, 0, 0x1p-540);     /* |c|² = 2^-1080: subnormal */
+    (void)state;
+    assert_int_equal(rt_sphere_hit(&r, h), 2);
+    assert_ulps(h[0].t, 0x1p542, 0);              /* 4 · 2^540 */
+    assert_ulps(h[1].t, 0x1p542 * 1.5, 0);        /* 6 · 2^540 */
+    assert_true(h[0].is_entering && !h[1].is_entering);
+    r = ray(0.6, 0, -5, 0, 0, 1e-160);            /* off the axis: 1e-160 has no exact square */
+    assert_int_equal(rt_sphere_hit(&r, h), 2);
+    assert_ulps(h[0].t, 4.2e160, 2);
+    assert_ulps(h[1].t, 5.8e160, 2);
+    r = ray(0, 0, -5, 0, 0, 0x1p600);              /* |c|² overflows */
+    assert_int_equal(rt_sphere_hit(&r, h), 2);
+    assert_ulps(h[0].t, 4 * 0x1p-600, 0);
+    assert_ulps(h[1].t, 6 * 0x1p-600, 0);
+    r = ray(0, 2, -5, 0, 0, 0x1p-540);            /* and misses still miss */
+    assert_int_equal(rt_sphere_hit(&r, h), 0);
+    r = ray(0, 0, -5, 0, 0, 0x1p-1070);           /* a hit beyond the double range */
+    assert_int_equal(rt_sphere_hit(&r, h), 0);
+}
+
 static void sphere_sure_miss_test_keeps_hairline_hits(void **state)
 {
     /* the early exit on the textbook discriminant must not take hits a hair
@@ -213,6 +238,7 @@ int main(void)
         cmocka_unit_test(sphere_degenerate_rays_give_no_hits),
         cmocka_unit_test(sphere_rare_cases_take_the_complete_routine),
         cmocka_unit_test(sphere_sure_miss_test_keeps_hairline_hits),
+        cmocka_unit_test(sphere_tiny_and_huge_directions_still_hit),
         cmocka_unit_test(sphere_random_hits_lie_on_the_surface),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

@@ -71,10 +71,11 @@ static double one_minus_norm2(double ll)
  * Here (Haines et al., Ray Tracing Gems ch. 7) the discriminant comes from the
  * ray's perpendicular offset l from the centre: disc = a (1 − |l|²), with
  * 1 − |l|² factored near tangency (one_minus_norm2); the two roots are then
- * c/q and q/a (no cancellation).  This is the complete routine, every case;
+ * c/q and q/a (no cancellation).  This handles every ray whose a is a
+ * normal double (sphere_roots_general scales the others to it);
  * sphere_roots_fast below is the same arithmetic for the common case.
  */
-static RT_SPHERE_COLD int sphere_roots_general(const rt_ray *ray, double *t0_out, double *t1_out)
+static int sphere_roots_normal_a(const rt_ray *ray, double *t0_out, double *t1_out)
 {
     const rt_vec3 S = ray->start, c = ray->dir;
     double a = rt_vec3_dot(c, c);
@@ -103,6 +104,37 @@ static RT_SPHERE_COLD int sphere_roots_general(const rt_ray *ray, double *t0_out
         t1 = q / a;
     }
     if (t0 > t1) { double tmp = t0; t0 = t1; t1 = tmp; }
+    *t0_out = t0;
+    *t1_out = t1;
+    return 1;
+}
+
+/* The complete routine for any direction: one whose a = |c|² is not a
+ * normal double (|c| below ~1.5e−154: a transform by a huge scale; above
+ * ~1.3e154: by a tiny one) is first scaled by a power of two, which is exact
+ * for its largest components and for t (r(t) = S + (2^e c)(2^−e t)).  Roots
+ * beyond the double range are no hits. */
+static RT_SPHERE_COLD int sphere_roots_general(const rt_ray *ray, double *t0_out, double *t1_out)
+{
+    const rt_vec3 c = ray->dir;
+    double a = rt_vec3_dot(c, c), m, t0, t1;
+    rt_ray scaled;
+    int e;
+    if (a >= DBL_MIN && a <= DBL_MAX)
+        return sphere_roots_normal_a(ray, t0_out, t1_out);
+    m = fabs(c.x) > fabs(c.y) ? fabs(c.x) : fabs(c.y);
+    m = m > fabs(c.z) ? m : fabs(c.z);
+    if (!(m > 0) || !isfinite(m) || !rt_vec3_is_finite(c))
+        return 0;                      /* c = 0, NaN or infinite: no ray */
+    e = -ilogb(m);                     /* 2^e m in [1, 2) */
+    scaled.start = ray->start;
+    scaled.dir = rt_vec3_make(ldexp(c.x, e), ldexp(c.y, e), ldexp(c.z, e));
+    if (!sphere_roots_normal_a(&scaled, &t0, &t1))
+        return 0;
+    t0 = ldexp(t0, e);
+    t1 = ldexp(t1, e);
+    if (!isfinite(t0) || !isfinite(t1))
+        return 0;
     *t0_out = t0;
     *t1_out = t1;
     return 1;
