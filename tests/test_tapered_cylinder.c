@@ -497,6 +497,34 @@ static void cylinder_random_rays_give_consistent_hits(void **state)
     assert_true(total > 10000);  /* most rays aim at the solid */
 }
 
+/* Directions of length 2^-540 … 2^600 (objects scaled by extreme factors)
+ * give the hits of the unit-length ray, with t scaled exactly: they used to
+ * miss, or lose half the digits, when the squares under/overflowed. */
+static void cylinder_tiny_and_huge_directions_scale_exactly(void **state)
+{
+    static const double scale[] = {0x1p-540, 1e-160, 0x1p-401, 0x1p401, 1e160, 0x1p600};
+    static const double taper[] = {1.0, 0.5, 0.0};
+    int i, j, k;
+    (void)state;
+    for (j = 0; j < 3; j++) {
+        rt_hitinfo ref[RT_TAPERED_CYLINDER_MAX_HITS], h[RT_TAPERED_CYLINDER_MAX_HITS];
+        rt_ray unit = rt_ray_make(rt_vec3_make(-5, 0.3, 0.1), rt_vec3_make(1, 0.01, 0.01));
+        int n = rt_tapered_cylinder_hit(taper[j], 0, &unit, ref);
+        assert_int_equal(n, 2);
+        for (i = 0; i < 6; i++) {
+            /* a power of two scales exactly; 1e±160 only to within rounding */
+            int exact = frexp(scale[i], &k) == 0.5;
+            rt_ray r = rt_ray_make(unit.start, rt_vec3_scale(unit.dir, scale[i]));
+            assert_int_equal(rt_tapered_cylinder_hit(taper[j], 0, &r, h), n);
+            for (k = 0; k < n; k++) {
+                assert_ulps(h[k].t * scale[i], ref[k].t, exact ? 0 : 4);
+                assert_int_equal(h[k].surface, ref[k].surface);
+                assert_int_equal(h[k].is_entering, ref[k].is_entering);
+            }
+        }
+    }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -534,6 +562,7 @@ int main(void)
         cmocka_unit_test(open_tube_ray_crossing_both_walls_enters_then_exits),
         cmocka_unit_test(cylinder_bad_input_gives_no_hits),
         cmocka_unit_test(cylinder_random_rays_give_consistent_hits),
+        cmocka_unit_test(cylinder_tiny_and_huge_directions_scale_exactly),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -2,6 +2,7 @@
 #include <float.h>
 #include "rt/shapes.h"
 #include "shapes/sphere.h"
+#include "shapes/direction_scale.h"
 
 /* The rare cases (degenerate or out-of-range direction, origin near the
  * surface, overflow, the exact centre-tangent point) go to one out-of-line
@@ -11,6 +12,11 @@
 #else
 #  define RT_SPHERE_COLD
 #endif
+
+/* The common path takes a = |c|² within (2^±RT_DIR_EXP_LIMIT)², where
+ * direction_scale.h leaves the direction as it is. */
+#define RT_SPHERE_A_MIN 0x1p-800
+#define RT_SPHERE_A_MAX 0x1p800
 
 /* Below this, |S|² − 1 has cancelled at least one bit (S within a factor
  * √(3/2) of the surface: secondary rays, a close camera); it is then
@@ -109,26 +115,17 @@ static int sphere_roots_normal_a(const rt_ray *ray, double *t0_out, double *t1_o
     return 1;
 }
 
-/* The complete routine for any direction: one whose a = |c|² is not a
- * normal double (|c| below ~1.5e−154: a transform by a huge scale; above
- * ~1.3e154: by a tiny one) is first scaled by a power of two, which is exact
- * for its largest components and for t (r(t) = S + (2^e c)(2^−e t)).  Roots
- * beyond the double range are no hits. */
+/* The complete routine for any direction: one far from unit length (see
+ * direction_scale.h; it also covers a = |c|² not a normal double) is
+ * scaled by a power of two first.  Roots beyond the double range are no
+ * hits. */
 static RT_SPHERE_COLD int sphere_roots_general(const rt_ray *ray, double *t0_out, double *t1_out)
 {
-    const rt_vec3 c = ray->dir;
-    double a = rt_vec3_dot(c, c), m, t0, t1;
+    double t0, t1;
     rt_ray scaled;
     int e;
-    if (a >= DBL_MIN && a <= DBL_MAX)
+    if (!rt__direction_rescale(ray, &scaled, &e))
         return sphere_roots_normal_a(ray, t0_out, t1_out);
-    m = fabs(c.x) > fabs(c.y) ? fabs(c.x) : fabs(c.y);
-    m = m > fabs(c.z) ? m : fabs(c.z);
-    if (!(m > 0) || !isfinite(m) || !rt_vec3_is_finite(c))
-        return 0;                      /* c = 0, NaN or infinite: no ray */
-    e = -ilogb(m);                     /* 2^e m in [1, 2) */
-    scaled.start = ray->start;
-    scaled.dir = rt_vec3_make(ldexp(c.x, e), ldexp(c.y, e), ldexp(c.z, e));
     if (!sphere_roots_normal_a(&scaled, &t0, &t1))
         return 0;
     t0 = ldexp(t0, e);
@@ -158,8 +155,8 @@ static int sphere_roots_fast(const rt_ray *ray, double *t0_out, double *t1_out)
     rt_vec3 l;
     int neg;
 
-    if (!(a >= DBL_MIN && a <= DBL_MAX))
-        return -1;
+    if (!(a >= RT_SPHERE_A_MIN && a <= RT_SPHERE_A_MAX))
+        return -1;                     /* far from unit length: rescaled */
     /* the sure misses exit as early as the textbook's (overflow gives NaN or
      * an infinite bound: no exit) */
     if (b * b - a * cc < -(RT_SPHERE_SURE_MISS_EPS * DBL_EPSILON) * (a * (cc + 2.0)))

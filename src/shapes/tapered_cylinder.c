@@ -1,6 +1,7 @@
 /* The generic tapered cylinder (Hill & Kelley): side x² + y² = (1 + (s−1)z)²
  * for 0 <= z <= 1, base disk z = 0 (radius 1), cap disk z = 1 (radius s). */
 #include "rt/shapes.h"
+#include "shapes/direction_scale.h"
 
 /*
  * Method.
@@ -91,8 +92,8 @@ static void wedge(double a, double b, double c, double d, double f,
     two_sum(s, se, hi, lo);
 }
 
-int rt_tapered_cylinder_hit(double s, unsigned flags, const rt_ray *ray,
-                            rt_hitinfo hits[RT_TAPERED_CYLINDER_MAX_HITS])
+static int cylinder_hit(double s, unsigned flags, const rt_ray *ray,
+                        rt_hitinfo hits[RT_TAPERED_CYLINDER_MAX_HITS])
 {
     const rt_vec3 S = ray->start, c = ray->dir;
     const double k = s - 1.0;
@@ -237,4 +238,23 @@ int rt_tapered_cylinder_hit(double s, unsigned flags, const rt_ray *ray,
         }
     }
     return n;
+}
+
+int rt_tapered_cylinder_hit(double s, unsigned flags, const rt_ray *ray,
+                            rt_hitinfo hits[RT_TAPERED_CYLINDER_MAX_HITS])
+{
+    rt_ray scaled;
+    int e, n, i, kept = 0;
+    if (!rt__direction_rescale(ray, &scaled, &e))
+        return cylinder_hit(s, flags, ray, hits);
+    /* far from unit length: the same hits of the scaled ray, times back */
+    n = cylinder_hit(s, flags, &scaled, hits);
+    for (i = 0; i < n; i++) {
+        double t = ldexp(hits[i].t, e);
+        if (isfinite(t) && t > 0) {
+            hits[kept] = hits[i];
+            hits[kept++].t = t;
+        }
+    }
+    return kept;
 }
