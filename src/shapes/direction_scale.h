@@ -23,10 +23,13 @@
 static inline int rt__direction_rescale(const rt_ray *ray, rt_ray *scaled, int *e)
 {
     const rt_vec3 c = ray->dir;
-    double m = fabs(c.x) > fabs(c.y) ? fabs(c.x) : fabs(c.y);
+    double m;
     int x;
+    if (!rt_vec3_is_finite(c))
+        return 0;                   /* (a NaN would hide the largest component) */
+    m = fabs(c.x) > fabs(c.y) ? fabs(c.x) : fabs(c.y);
     m = m > fabs(c.z) ? m : fabs(c.z);
-    if (!(m > 0) || !isfinite(m))
+    if (!(m > 0))
         return 0;
     x = ilogb(m);
     if (x >= -RT_DIR_EXP_LIMIT && x <= RT_DIR_EXP_LIMIT)
