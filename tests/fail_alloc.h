@@ -56,4 +56,16 @@ static inline void fail_alloc_disarm(fail_alloc *fa)
 {
     __atomic_store_n(&fa->fail_at, 0, __ATOMIC_SEQ_CST);
 }
+/* For cmocka group fixtures of a suite whose tests all run under one
+ * fail_alloc: install it before the group; after it, restore the default
+ * allocator and insist that nothing is left live.  0 on success. */
+static inline int fail_alloc_install(fail_alloc *fa)
+{
+    return rt_set_allocator(fail_alloc_fn, fa) == RT_OK ? 0 : -1;
+}
+
+static inline int fail_alloc_uninstall(const fail_alloc *fa)
+{
+    return rt_set_allocator(NULL, NULL) == RT_OK && fa->live == 0 ? 0 : -1;
+}
 #endif

@@ -382,17 +382,8 @@ static void internal_blocks_are_aligned_sized_and_checked(void **state)
     assert_int_equal(rt_set_allocator(fail_alloc_fn, &fa), RT_OK);
 }
 
-static int install(void **state)
-{
-    (void)state;
-    return rt_set_allocator(fail_alloc_fn, &fa) == RT_OK ? 0 : -1;
-}
-
-static int uninstall(void **state)
-{
-    (void)state;
-    return rt_set_allocator(NULL, NULL) == RT_OK && fa.live == 0 ? 0 : -1;
-}
+static int install(void **state) { (void)state; return fail_alloc_install(&fa); }
+static int uninstall(void **state) { (void)state; return fail_alloc_uninstall(&fa); }
 
 int main(void)
 {

@@ -82,17 +82,8 @@ static void oom_walk_over_loading_a_scene_file(void **state)
     print_message("%ld allocations walked\n", total);
 }
 
-static int install(void **state)
-{
-    (void)state;
-    return rt_set_allocator(fail_alloc_fn, &fa) == RT_OK ? 0 : -1;
-}
-
-static int uninstall(void **state)
-{
-    (void)state;
-    return rt_set_allocator(NULL, NULL) == RT_OK && fa.live == 0 ? 0 : -1;
-}
+static int install(void **state) { (void)state; return fail_alloc_install(&fa); }
+static int uninstall(void **state) { (void)state; return fail_alloc_uninstall(&fa); }
 
 int main(void)
 {
