@@ -177,20 +177,21 @@ static int is_bounded(const rt_box *b)
 }
 
 /* What testing an object costs the closest-hit loop, relative to a sphere:
- * the medians of bench/accuracy.sh (ns per call of each shape's hit routine
- * over the oracle families, docs/accuracy.md) over the sphere's, rounded.
- * The BVH builder weighs leaves by it, so costly shapes (tori) get small
- * leaves and cheap ones share. */
+ * each shape's hit routine over the oracle families (bench/accuracy.sh,
+ * docs/accuracy.md, 2026-12-13: sphere 17.9 ns, cube 40.4, cylinders
+ * 72-74, planar 4.7-5.1, torus 134) over the sphere's, rounded.  The BVH
+ * builder weighs leaves by it, so costly shapes (tori) get small leaves and
+ * cheap ones share. */
 static float test_cost(const rt_object *o)
 {
     switch (o->kind) {
     case RT_SHAPE_SPHERE:           return 1.0f;
     case RT_SHAPE_CUBE:             return 2.0f;
-    case RT_SHAPE_TAPERED_CYLINDER: return 5.0f;
+    case RT_SHAPE_TAPERED_CYLINDER: return 4.0f;
     case RT_SHAPE_PLANE:
     case RT_SHAPE_SQUARE:
-    case RT_SHAPE_DISK:             return 0.5f;
-    case RT_SHAPE_TORUS:            return 8.0f;
+    case RT_SHAPE_DISK:             return 0.25f;
+    case RT_SHAPE_TORUS:            return 7.5f;
     case RT_SHAPE_BOOLEAN:          /* its operands' tests and the merge */
         return test_cost(o->u.csg->a) + test_cost(o->u.csg->b) + 1.0f;
     default:                        return 1.0f;
