@@ -15,6 +15,10 @@
  * inside any sensible scene) then stay at least 53 bits above the
  * subnormals and far below overflow. */
 #define RT_DIR_EXP_LIMIT 400
+/* The same range for |c|², for routines that have it at hand (the
+ * sphere's common path): (2^±RT_DIR_EXP_LIMIT)², kept beside it. */
+#define RT_DIR_NORM2_MIN 0x1p-800
+#define RT_DIR_NORM2_MAX 0x1p800
 
 /* If ray's direction is outside that range (and finite, non-zero), sets
  * *scaled to the ray with its direction scaled into [1, 2) and *e to the

@@ -13,11 +13,6 @@
 #  define RT_SPHERE_COLD
 #endif
 
-/* The common path takes a = |c|² within (2^±RT_DIR_EXP_LIMIT)², where
- * direction_scale.h leaves the direction as it is. */
-#define RT_SPHERE_A_MIN 0x1p-800
-#define RT_SPHERE_A_MAX 0x1p800
-
 /* Below this, |S|² − 1 has cancelled at least one bit (S within a factor
  * √(3/2) of the surface: secondary rays, a close camera); it is then
  * recomputed exactly (norm2_minus_one_accurate). */
@@ -155,7 +150,7 @@ static int sphere_roots_fast(const rt_ray *ray, double *t0_out, double *t1_out)
     rt_vec3 l;
     int neg;
 
-    if (!(a >= RT_SPHERE_A_MIN && a <= RT_SPHERE_A_MAX))
+    if (!(a >= RT_DIR_NORM2_MIN && a <= RT_DIR_NORM2_MAX))
         return -1;                     /* far from unit length: rescaled */
     /* the sure misses exit as early as the textbook's (overflow gives NaN or
      * an infinite bound: no exit) */
