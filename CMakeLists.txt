@@ -132,7 +132,7 @@ endif()
 file(GLOB RT_RENDER_SOURCES CONFIGURE_DEPENDS tools/rt-render/*.c)
 if(RT_HAVE_SDL AND RT_RENDER_SOURCES)
   add_executable(rt-render ${RT_RENDER_SOURCES})
-  target_link_libraries(rt-render PRIVATE rtrace_sdl rtrace_image rtrace)
+  target_link_libraries(rt-render PRIVATE rtrace_sdl_static rtrace_image_static rtrace_static)
   list(APPEND RT_INSTALL_TARGETS rt-render)
 endif()
 

@@ -261,6 +261,26 @@ static void to_byte_matches_reference_formula_and_is_monotonic(void **state)
     }
 }
 
+/* The linear rounding at every half-way point (k - 0.5)/255 and the floats
+ * either side of it: the fast path truncates instead of calling floor(). */
+static void linear_to_byte_rounds_at_every_half_way_point(void **state)
+{
+    int k, j;
+    (void)state;
+    for (k = 1; k <= 255; ++k) {
+        float v = (float)((k - 0.5) / 255.0);
+        for (j = 0; j < 4; ++j)
+            v = nextafterf(v, 0.0f);
+        for (j = 0; j < 9; ++j, v = nextafterf(v, 2.0f)) {
+            int want = (int)floor(255.0 * (double)v + 0.5);
+            if (want > 255) want = 255;
+            if (rt_image_to_byte(v, RT_TRANSFER_LINEAR) != want)
+                fail_msg("v = %.9g: %d, want %d", (double)v,
+                         rt_image_to_byte(v, RT_TRANSFER_LINEAR), want);
+        }
+    }
+}
+
 static void to_bytes_converts_every_component_in_order(void **state)
 {
     float rgb[W * H * 3];
@@ -972,6 +992,7 @@ int main(void)
         cmocka_unit_test(to_byte_linear_half_is_128),
         cmocka_unit_test(to_byte_srgb_uses_linear_segment_near_black),
         cmocka_unit_test(to_byte_matches_reference_formula_and_is_monotonic),
+        cmocka_unit_test(linear_to_byte_rounds_at_every_half_way_point),
         cmocka_unit_test(to_bytes_converts_every_component_in_order),
         cmocka_unit_test(to_bytes_rejects_bad_arguments),
         cmocka_unit_test(ppm_file_is_p6_header_then_rows_top_first),

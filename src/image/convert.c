@@ -67,7 +67,9 @@ static unsigned char sample_to_byte(float v, rt_transfer transfer)
             b++;
         return (unsigned char)b;
     }
-    return (unsigned char)floor(255.0 * (double)v + 0.5);
+    /* v is in (0, 1) here, so the sum is positive and truncation is floor
+     * (floor() itself is a libm call per sample without SSE4.1) */
+    return (unsigned char)(int)(255.0 * (double)v + 0.5);
 }
 
 /* A value of the rt_transfer type that is neither enumerator is treated as
