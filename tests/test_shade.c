@@ -1,4 +1,5 @@
 /* rt_shade: ambient, Lambert, Blinn–Phong and shadows, against hand values. */
+#include <string.h>
 #include "test_util.h"
 #include "rt/shade.h"
 
@@ -145,6 +146,53 @@ static void shade_no_shadow_acne_on_a_lit_sphere(void **state)
     rt_scene_destroy(s);
 }
 
+/* A feeler leaving a convex object toward its outer side cannot meet it
+ * again: the one test of a lit point on a lone sphere is the primary ray's. */
+static void feelers_leave_out_the_convex_object_they_start_on(void **state)
+{
+    rt_scene *s = lit_sphere(0);
+    rt_ray r = rt_ray_make(rt_vec3_make(0, 0, 5), rt_vec3_make(0, 0, -1));
+    rt_render_stats st;
+    rt_color c;
+    (void)state;
+    memset(&st, 0, sizeof st);
+    assert_int_equal(rt_shade_counted(s, &r, &c, &st), RT_OK);
+    assert_int_equal(st.shadow_rays, 1);
+    assert_int_equal(st.shape_tests[RT_SHAPE_SPHERE], 1);
+    rt_scene_destroy(s);
+}
+
+/* Seen from inside an open tube, a light outside is behind the tube's own
+ * wall: the feeler leaves the inner side and must still be tested against
+ * the tube (only rays leaving the outer side may skip it). */
+static void inside_of_an_open_tube_is_shadowed_by_its_own_wall(void **state)
+{
+    rt_scene *s = NULL;
+    rt_object *o = NULL;
+    rt_material m = test_material();
+    rt_light l = {{0, -5, 7}, {1, 1, 1}};
+    rt_mat4 tm = rt_mat4_scale(rt_vec3_make(1, 1, 10));   /* z from 0 to 10 */
+    /* enters the open end at z = 10, meets the wall y = 1 at z = 7 (t = 5) */
+    rt_ray r = rt_ray_make(rt_vec3_make(0, 0.5, 12), rt_vec3_make(0, 0.1, -1));
+    rt_color c;
+    (void)state;
+    assert_int_equal(rt_scene_create(&s), RT_OK);
+    assert_int_equal(rt_object_create_tapered_cylinder(1, RT_CYL_OPEN_BASE | RT_CYL_OPEN_CAP, &o),
+                     RT_OK);
+    assert_int_equal(rt_object_set_transform(o, &tm), RT_OK);
+    assert_int_equal(rt_object_set_material(o, &m), RT_OK);
+    assert_int_equal(rt_scene_add_object(s, o), RT_OK);
+    assert_int_equal(rt_scene_add_light(s, &l), RT_OK);
+    assert_int_equal(rt_scene_set_ambient(s, rt_color_make(1, 0.5, 0.25)), RT_OK);
+    assert_int_equal(rt_scene_commit(s), RT_OK);
+    assert_int_equal(rt_shade(s, &r, &c), RT_OK);
+    /* emissive + ambient only (lambert would be 1 with the inward normal) */
+    assert_near(c.r, 0.11, 1e-15);
+    assert_near(c.g, 0.12, 1e-15);
+    assert_near(c.b, 0.105, 1e-15);
+    rt_scene_destroy(s);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -154,6 +202,8 @@ int main(void)
         cmocka_unit_test(shade_miss_gives_background),
         cmocka_unit_test(shade_refuses_uncommitted_scene_and_null),
         cmocka_unit_test(shade_no_shadow_acne_on_a_lit_sphere),
+        cmocka_unit_test(feelers_leave_out_the_convex_object_they_start_on),
+        cmocka_unit_test(inside_of_an_open_tube_is_shadowed_by_its_own_wall),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -93,6 +93,37 @@ static inline rt_vec3 rt__object_normal_out(const rt_object *o, rt_vec3 n)
     return o->general ? rt_mat4_transform_transposed(&o->x.affine->inv, n) : n;
 }
 
+/* How a ray that leaves a surface point of o can meet o again.  Every
+ * surface of a sphere, cube or tapered cylinder (open or closed, any taper)
+ * lies on the boundary of a convex solid, and a CTM keeps that true; so a
+ * ray leaving it toward the outer side of its geometric normal stays in the
+ * open half-space beyond the tangent plane and never meets o again.  A flat
+ * shape is never met again whichever side the ray leaves by.  The scene
+ * skips o for such secondary rays and shadow feelers: exact, no tolerance,
+ * and no test of the surface the ray starts on (whose start point is, by
+ * design, within rounding of it). */
+typedef enum rt__self_hit {
+    RT_SELF_HIT_ANY,        /* torus, boolean: the ray may meet o again       */
+    RT_SELF_HIT_INWARD,     /* convex: only a ray leaving toward the inside   */
+    RT_SELF_HIT_NEVER       /* flat                                           */
+} rt__self_hit;
+
+static inline rt__self_hit rt__object_self_hit(const rt_object *o)
+{
+    switch ((rt_shape_kind)o->kind) {
+    case RT_SHAPE_SPHERE:
+    case RT_SHAPE_CUBE:
+    case RT_SHAPE_TAPERED_CYLINDER:
+        return RT_SELF_HIT_INWARD;
+    case RT_SHAPE_PLANE:
+    case RT_SHAPE_SQUARE:
+    case RT_SHAPE_DISK:
+        return RT_SELF_HIT_NEVER;
+    default:
+        return RT_SELF_HIT_ANY;
+    }
+}
+
 /* Bounds of the solid (the plane's half-space, not its surface) in o's
  * parent space. */
 RT_INTERNAL rt_box rt__object_solid_bounds(const rt_object *o);

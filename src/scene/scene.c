@@ -437,13 +437,20 @@ static void closest_test(const rt_object *o, const rt_ray *ray, rt__trace *tr, c
 int rt__scene_closest_deferred(const rt_scene *s, const rt_ray *ray, rt__closest *out,
                                rt__trace *tr)
 {
+    return rt__scene_closest_skip(s, ray, NULL, out, tr);
+}
+
+int rt__scene_closest_skip(const rt_scene *s, const rt_ray *ray, const rt_object *skip,
+                           rt__closest *out, rt__trace *tr)
+{
     closest c;
     size_t i;
     c.hit.t = INFINITY;
     c.object = NULL;
     c.is_boolean = 0;
     for (i = 0; i < s->loose_count; i++)
-        closest_test(s->loose[i], ray, tr, &c);
+        if (s->loose[i] != skip)
+            closest_test(s->loose[i], ray, tr, &c);
     if (s->bvh.node_count > 0) {
         /* Front to back: at an inner node both children are tested and the
          * nearer entered first; the farther waits on the stack with its
@@ -461,7 +468,8 @@ int rt__scene_closest_deferred(const rt_scene *s, const rt_ray *ray, rt__closest
             if (n->count > 0) {
                 uint32_t k;
                 for (k = 0; k < n->count; k++)
-                    closest_test(s->bvh_objects[n->index + k], ray, tr, &c);
+                    if (s->bvh_objects[n->index + k] != skip)
+                        closest_test(s->bvh_objects[n->index + k], ray, tr, &c);
             } else {
                 uint32_t l = node + 1, r = n->index;
                 double tl = rt__bvh_enter(&nodes[l], &br, c.hit.t);
@@ -577,10 +585,16 @@ static int shadow_test(const rt_scene *s, const rt_object *o, const rt_ray *ray,
 
 int rt__scene_shadow(const rt_scene *s, const rt_ray *ray, rt__trace *tr, rt_color *light)
 {
+    return rt__scene_shadow_skip(s, ray, NULL, tr, light);
+}
+
+int rt__scene_shadow_skip(const rt_scene *s, const rt_ray *ray, const rt_object *skip,
+                          rt__trace *tr, rt_color *light)
+{
     rt_color keep = rt_color_make(1, 1, 1);
     size_t i;
     for (i = 0; i < s->loose_count; i++)
-        if (shadow_test(s, s->loose[i], ray, tr, &keep))
+        if (s->loose[i] != skip && shadow_test(s, s->loose[i], ray, tr, &keep))
             return 1;
     if (s->bvh.node_count > 0) {
         /* any order will do; stop at the first opaque blocker */
@@ -594,9 +608,11 @@ int rt__scene_shadow(const rt_scene *s, const rt_ray *ray, rt__trace *tr, rt_col
             if (rt__bvh_enter(n, &br, 1.0) < INFINITY) {
                 if (n->count > 0) {
                     uint32_t k;
-                    for (k = 0; k < n->count; k++)
-                        if (shadow_test(s, s->bvh_objects[n->index + k], ray, tr, &keep))
+                    for (k = 0; k < n->count; k++) {
+                        const rt_object *o = s->bvh_objects[n->index + k];
+                        if (o != skip && shadow_test(s, o, ray, tr, &keep))
                             return 1;
+                    }
                 } else {
                     stack[sp++] = n->index;
                     node = node + 1;

@@ -48,6 +48,12 @@ typedef struct rt__closest {
  * emissive, opaque hit in a scene without lights) never pays for it. */
 RT_INTERNAL int rt__scene_closest_deferred(const rt_scene *s, const rt_ray *ray,
                                            rt__closest *out, rt__trace *tr);
+/* The same with the top-level object `skip` left out (NULL: none): the
+ * object a secondary ray leaves when it cannot meet it again
+ * (rt__object_self_hit). */
+RT_INTERNAL int rt__scene_closest_skip(const rt_scene *s, const rt_ray *ray,
+                                       const rt_object *skip, rt__closest *out,
+                                       rt__trace *tr);
 /* The world hit point and unit normal of a deferred hit, into *hit. */
 RT_INTERNAL void rt__closest_finish(const rt_ray *ray, rt__closest *c, rt_hitinfo *hit);
 
@@ -62,4 +68,8 @@ RT_INTERNAL int rt__scene_closest(const rt_scene *s, const rt_ray *ray, rt_hitin
  * returns 0. */
 RT_INTERNAL int rt__scene_shadow(const rt_scene *s, const rt_ray *ray, rt__trace *tr,
                                  rt_color *light);
+/* The same with the top-level object `skip` left out (NULL: none). */
+RT_INTERNAL int rt__scene_shadow_skip(const rt_scene *s, const rt_ray *ray,
+                                      const rt_object *skip, rt__trace *tr,
+                                      rt_color *light);
 #endif

@@ -26,9 +26,10 @@ static int opaque_matte(const rt_material *mat)
 }
 
 /* The local illumination at world hit `h` (normal already facing the viewer
- * v) seen along `ray`. */
+ * v) seen along `ray`; `skip` is the object the feelers leave if they cannot
+ * meet it again (they all leave on the normal's side), or NULL. */
 static rt_color shade_local(const rt_scene *s, const rt_ray *ray, const rt_hitinfo *h,
-                            rt_vec3 v, rt__trace *tr)
+                            rt_vec3 v, const rt_object *skip, rt__trace *tr)
 {
     const rt_material *mat = rt__object_material(h->object);
     double spec_floor = h->object->mat->spec_floor;
@@ -46,7 +47,7 @@ static rt_color shade_local(const rt_scene *s, const rt_ray *ray, const rt_hitin
         feeler.start = rt__spawn_origin(ray, h, to_light);
         feeler.dir = rt_vec3_sub(L->position, feeler.start);
         tr->stats.shadow_rays++;
-        if (rt__scene_shadow(s, &feeler, tr, &light))
+        if (rt__scene_shadow_skip(s, &feeler, skip, tr, &light))
             continue;
         term = rt_color_scale(mat->diffuse, lambert);
         if (spec_floor < 1) {
@@ -59,16 +60,46 @@ static rt_color shade_local(const rt_scene *s, const rt_ray *ray, const rt_hitin
     return c;
 }
 
+/* The object a ray leaving the hit on the side the shading normal faces
+ * (outward: toward the viewer) or the other side cannot meet again, or NULL
+ * (rt__object_self_hit).  `flipped`: the shading normal is the geometric
+ * one turned toward the viewer. */
+static const rt_object *self_skip(const rt__closest *found, int flipped, int outward)
+{
+    if (found->is_boolean)
+        return NULL;            /* the leaf is inside a boolean: keep it */
+    switch (rt__object_self_hit(found->object)) {
+    case RT_SELF_HIT_NEVER:
+        return found->object;
+    case RT_SELF_HIT_INWARD:
+        /* the geometric normal points out of the solid */
+        return outward != flipped ? found->object : NULL;
+    default:
+        return NULL;
+    }
+}
+
+static rt_color trace(const rt_scene *s, const rt_ray *ray, const rt_object *skip,
+                      const rt__path *path, rt__trace *tr);
+
 rt_color rt__trace_ray(const rt_scene *s, const rt_ray *ray, const rt__path *path, rt__trace *tr)
+{
+    return trace(s, ray, NULL, path, tr);
+}
+
+/* rt__trace_ray with the object `skip` (the one the ray leaves and cannot
+ * meet again, or NULL) left out of the closest-hit search. */
+static rt_color trace(const rt_scene *s, const rt_ray *ray, const rt_object *skip,
+                      const rt__path *path, rt__trace *tr)
 {
     rt__closest found;
     rt_hitinfo h;
     const rt_material *mat;
     rt_vec3 d, v;
     rt_color c, kr, kt;
-    int entering;
+    int entering, flipped;
 
-    if (!rt__scene_closest_deferred(s, ray, &found, tr))
+    if (!rt__scene_closest_skip(s, ray, skip, &found, tr))
         return s->background;
     mat = rt__object_material(found.is_boolean ? found.hit.object : found.object);
     /* no light and no secondary ray: the hit's geometry is never used */
@@ -80,9 +111,10 @@ rt_color rt__trace_ray(const rt_scene *s, const rt_ray *ray, const rt__path *pat
     entering = h.is_entering;
     /* Shade the side the viewer sees (the inside of an open tube, the
      * underside of a plane, glass from within): turn the normal toward v. */
-    if (rt_vec3_dot(h.normal, v) < 0)
+    flipped = rt_vec3_dot(h.normal, v) < 0;
+    if (flipped)
         h.normal = rt_vec3_neg(h.normal);
-    c = shade_local(s, ray, &h, v, tr);
+    c = shade_local(s, ray, &h, v, self_skip(&found, flipped, 1), tr);
 
     if (path->depth >= s->max_depth)
         return c;
@@ -118,7 +150,8 @@ rt_color rt__trace_ray(const rt_scene *s, const rt_ray *ray, const rt__path *pat
             next.ior_here = path->ior_here;
             next.ior_outside = path->ior_outside;
             tr->stats.reflected_rays++;
-            c = rt_color_add(c, rt_color_mul(kr, rt__trace_ray(s, &r, &next, tr)));
+            c = rt_color_add(c, rt_color_mul(kr, trace(s, &r, self_skip(&found, flipped, 1),
+                                                       &next, tr)));
         }
         if (max_channel(kt) * path->weight >= s->min_weight) {
             rt_ray r;
@@ -127,7 +160,9 @@ rt_color rt__trace_ray(const rt_scene *s, const rt_ray *ray, const rt__path *pat
             next.weight = path->weight * max_channel(kt);
             rt__path_cross(path, entering, mat->ior, &next);
             tr->stats.refracted_rays++;
-            c = rt_color_add(c, rt_color_mul(kt, rt__trace_ray(s, &r, &next, tr)));
+            /* the transmitted ray leaves on the side away from the viewer */
+            c = rt_color_add(c, rt_color_mul(kt, trace(s, &r, self_skip(&found, flipped, 0),
+                                                       &next, tr)));
         }
     }
     return c;
