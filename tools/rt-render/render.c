@@ -1,5 +1,6 @@
-/* rt-render's sampling loop: rows handed out to worker threads; each pixel
- * gets one ray through its centre, or N x N stratified samples jittered by a
+/* rt-render's sampling loop: one ray per pixel (or block) is one call of
+ * the core's tiled loop; with anti-aliasing rows are handed out to worker
+ * threads and each pixel gets N x N stratified samples jittered by a
  * fixed-seed hash of (pixel, sample) so that output is deterministic for any
  * thread count; adaptive mode takes one centre sample everywhere and then
  * N x N samples where a neighbour differs by more than a threshold. */
@@ -18,7 +19,7 @@ typedef struct shared {
     int next_row, rows_done, total_rows;
     int pass;            /* 0: first pass, 1: adaptive refinement */
     unsigned char *refine;
-    unsigned long long rays;
+    unsigned long long rays, rays_total;
     double t0, last_draw;
     rt_status status;
 } shared;
@@ -90,18 +91,7 @@ static rt_status do_row(shared *sh, int y, unsigned long long *rays, rt_render_s
         }
         return RT_OK;
     }
-    if (r->aa <= 1 || r->adaptive) {
-        /* one ray per pixel (or per block): the core's own loop */
-        rt_render_options o;
-        int b = r->aa <= 1 ? r->block : 1;
-        rt_render_options_init(&o, r->width, r->height);
-        o.block_size = b;
-        o.y0 = y;
-        o.y1 = y + 1;
-        o.stats = stats;
-        *rays += (unsigned long long)((r->width + b - 1) / b) * (y % b == 0 ? 1u : 0u);
-        return rt_render(r->scene, r->cam, &o, r->rgb);
-    }
+    /* pass 0 with one ray per pixel is run_whole's */
     for (x = 0; x < r->width; x++) {
         rt_status st = pixel_aa(r, x, y, r->rgb + ((size_t)y * r->width + x) * 3, rays, stats);
         if (st != RT_OK)
@@ -168,6 +158,47 @@ static void *worker(void *arg)
     }
 }
 
+static int on_progress(const rt_progress_args *a)
+{
+    shared *sh = a->user;
+    sh->rows_done = (int)(a->fraction * sh->total_rows);
+    sh->rays = (unsigned long long)(a->fraction * (double)sh->rays_total);
+    draw(sh, 0);
+    return 0;
+}
+
+/* One ray per pixel or block over the whole image: one call of the core's
+ * own tiled, threaded loop (square tiles keep neighbouring rays together,
+ * which a row at a time would not). */
+static rt_status run_whole(shared *sh)
+{
+    tool_render *r = sh->r;
+    rt_render_options o;
+    int b = r->aa <= 1 ? r->block : 1;
+    rt_status st;
+    rt_render_options_init(&o, r->width, r->height);
+    o.block_size = b;
+    o.threads = r->threads < 1 ? 1 : r->threads;
+    o.stats = &r->stats;
+    sh->total_rows = r->height;
+    sh->rays_total = (unsigned long long)((r->width + b - 1) / b) *
+                     (unsigned long long)((r->height + b - 1) / b);
+    sh->t0 = now();
+    sh->last_draw = 0;
+    if (r->progress) {
+        o.progress = on_progress;
+        o.progress_user = sh;
+    }
+    st = rt_render(r->scene, r->cam, &o, r->rgb);
+    if (st == RT_OK) {
+        sh->rays = sh->rays_total;
+        sh->rows_done = sh->total_rows;
+    }
+    if (r->progress)
+        draw(sh, 1);
+    return st;
+}
+
 static rt_status run_pass(shared *sh)
 {
     tool_render *r = sh->r;
@@ -217,7 +248,7 @@ rt_status tool_render_run(tool_render *r)
     sh.status = RT_OK;
     if (pthread_mutex_init(&sh.lock, NULL) != 0)
         return r->status = RT_ERR_OUT_OF_MEMORY;
-    r->status = run_pass(&sh);
+    r->status = r->aa <= 1 || r->adaptive ? run_whole(&sh) : run_pass(&sh);
     if (r->status == RT_OK && r->adaptive && r->aa > 1) {
         size_t w = (size_t)r->width, h = (size_t)r->height, x, y;
         sh.refine = calloc(w * h, 1);
