@@ -4,41 +4,7 @@
 #include "rt/rt.h"
 #include "scene/bvh.h"
 #include "fail_alloc.h"
-
-static uint64_t rng = 99;
-static double uniform(double lo, double hi)
-{
-    rng = rng * 6364136223846793005ULL + 1442695040888963407ULL;
-    return lo + (hi - lo) * ((double)(rng >> 11) / 9007199254740992.0);
-}
-
-/* a random object among all shapes (and a few booleans), randomly placed */
-static rt_object *random_object(int k)
-{
-    rt_object *o = NULL, *a = NULL, *b = NULL;
-    rt_mat4 t = rt_mat4_translate(rt_vec3_make(uniform(-10, 10), uniform(-10, 10), uniform(-10, 10)));
-    rt_mat4 r = rt_mat4_rotate(rt_vec3_make(uniform(-1, 1), uniform(-1, 1), uniform(-1, 1)), uniform(0, 3));
-    rt_mat4 s = rt_mat4_scale(rt_vec3_make(uniform(0.1, 1), uniform(0.1, 1), uniform(0.1, 1)));
-    rt_mat4 tr = rt_mat4_mul(&t, &r), m = rt_mat4_mul(&tr, &s);
-    switch (k % 8) {
-    case 0: assert_int_equal(rt_object_create_sphere(&o), RT_OK); break;
-    case 1: assert_int_equal(rt_object_create_cube(&o), RT_OK); break;
-    case 2: assert_int_equal(rt_object_create_tapered_cylinder(uniform(0, 1), 0, &o), RT_OK); break;
-    case 3: assert_int_equal(rt_object_create_torus(uniform(0.05, 0.5), &o), RT_OK); break;
-    case 4: assert_int_equal(rt_object_create_square(&o), RT_OK); break;
-    case 5: assert_int_equal(rt_object_create_disk(&o), RT_OK); break;
-    case 6: assert_int_equal(rt_object_create_tapered_cylinder(1, RT_CYL_OPEN_CAP, &o), RT_OK); break;
-    default: {
-        rt_mat4 off = rt_mat4_translate(rt_vec3_make(0.5, 0, 0));
-        assert_int_equal(rt_object_create_sphere(&a), RT_OK);
-        assert_int_equal(rt_object_create_cube(&b), RT_OK);
-        assert_int_equal(rt_object_set_transform(b, &off), RT_OK);
-        assert_int_equal(rt_object_create_csg((rt_csg_op)(k % 3), a, b, &o), RT_OK);
-    }
-    }
-    assert_int_equal(rt_object_set_transform(o, &m), RT_OK);
-    return o;
-}
+#include "random_scene.h"
 
 static void bvh_closest_hit_and_shadows_match_brute_force(void **state)
 {

@@ -71,39 +71,61 @@ typedef struct job {
 #endif
 } job;
 
-/* Renders tile `k` of the job: every block overlapping it, through the
- * block's centre, the pixels clipped to tile ∩ region.  Returns the number
- * of pixels written. */
-static long long render_tile(const job *j, int k, rt__trace *tr)
+/* Side of the square of blocks whose rays are traced as one packet. */
+#define RT_RENDER_PACKET_SIDE 4
+typedef char rt__render_packet_fits[RT_RENDER_PACKET_SIDE * RT_RENDER_PACKET_SIDE <= RT_PACKET_MAX ? 1 : -1];
+
+/* Fills the pixels of block (bx, by), clipped to [x0,x1) × [y0,y1). */
+static void fill_block(const job *j, int bx, int by, int x0, int y0, int x1, int y1,
+                       rt_color c)
 {
     const rt_render_options *o = j->o;
     const int B = o->block_size;
+    int px0 = bx * B, px1 = px0 + B, py0 = by * B, py1 = py0 + B, x, y;
+    if (px0 < x0) px0 = x0;
+    if (px1 > x1) px1 = x1;
+    if (py0 < y0) py0 = y0;
+    if (py1 > y1) py1 = y1;
+    for (y = py0; y < py1; y++) {
+        float *row = j->rgb + ((size_t)y * (size_t)o->width) * 3;
+        for (x = px0; x < px1; x++) {
+            row[3 * x + 0] = (float)c.r;
+            row[3 * x + 1] = (float)c.g;
+            row[3 * x + 2] = (float)c.b;
+        }
+    }
+}
+
+/* Renders tile `k` of the job: every block overlapping it, through the
+ * block's centre, the pixels clipped to tile ∩ region; the rays of each
+ * square of RT_RENDER_PACKET_SIDE² blocks are traced as one packet.
+ * Returns the number of pixels written. */
+static long long render_tile(const job *j, int k, rt__trace *tr)
+{
+    const rt_render_options *o = j->o;
+    const int B = o->block_size, P = RT_RENDER_PACKET_SIDE;
     int x0 = (j->tx0 + k % j->tiles_x) * j->tile, y0 = (j->ty0 + k / j->tiles_x) * j->tile;
-    int x1 = x0 + j->tile, y1 = y0 + j->tile, bx, by;
+    int x1 = x0 + j->tile, y1 = y0 + j->tile, bx0, by0, bx1, by1, qx, qy;
     if (x0 < o->x0) x0 = o->x0;
     if (y0 < o->y0) y0 = o->y0;
     if (x1 > o->x1) x1 = o->x1;
     if (y1 > o->y1) y1 = o->y1;
-    for (by = y0 / B; by <= (y1 - 1) / B; by++) {
-        int py0 = by * B, py1 = py0 + B;
-        if (py0 < y0) py0 = y0;
-        if (py1 > y1) py1 = y1;
-        for (bx = x0 / B; bx <= (x1 - 1) / B; bx++) {
-            int px0 = bx * B, px1 = px0 + B, x, y;
-            rt_ray ray = rt__camera_frame_ray(&j->frame, bx * B + 0.5 * B, by * B + 0.5 * B);
-            rt_color c = rt__shade(j->scene, &ray, tr);
-            if (px0 < x0) px0 = x0;
-            if (px1 > x1) px1 = x1;
-            for (y = py0; y < py1; y++) {
-                float *row = j->rgb + ((size_t)y * (size_t)o->width) * 3;
-                for (x = px0; x < px1; x++) {
-                    row[3 * x + 0] = (float)c.r;
-                    row[3 * x + 1] = (float)c.g;
-                    row[3 * x + 2] = (float)c.b;
-                }
-            }
+    bx0 = x0 / B; by0 = y0 / B; bx1 = (x1 - 1) / B; by1 = (y1 - 1) / B;
+    for (qy = by0; qy <= by1; qy += P)
+        for (qx = bx0; qx <= bx1; qx += P) {
+            rt_ray rays[RT_PACKET_MAX];
+            rt_color c[RT_PACKET_MAX];
+            int n = 0, i, bx, by;
+            for (by = qy; by < qy + P && by <= by1; by++)
+                for (bx = qx; bx < qx + P && bx <= bx1; bx++)
+                    rays[n++] = rt__camera_frame_ray(&j->frame, bx * B + 0.5 * B,
+                                                     by * B + 0.5 * B);
+            rt__shade_packet(j->scene, rays, n, c, tr);
+            i = 0;
+            for (by = qy; by < qy + P && by <= by1; by++)
+                for (bx = qx; bx < qx + P && bx <= bx1; bx++)
+                    fill_block(j, bx, by, x0, y0, x1, y1, c[i++]);
         }
-    }
     return (long long)(x1 - x0) * (y1 - y0);
 }
 

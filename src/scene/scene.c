@@ -394,7 +394,7 @@ size_t rt_scene_light_count(const rt_scene *scene) { return scene ? scene->light
 /* The running closest hit of a query (hit.t = +inf while nothing is hit). */
 typedef rt__closest closest;
 
-static void closest_test(const rt_object *o, const rt_ray *ray, rt__trace *tr, closest *c)
+void rt__closest_test(const rt_object *o, const rt_ray *ray, rt__trace *tr, rt__closest *c)
 {
     if (o->kind == RT_SHAPE_BOOLEAN) {
         size_t n;
@@ -450,7 +450,7 @@ int rt__scene_closest_skip(const rt_scene *s, const rt_ray *ray, const rt_object
     c.is_boolean = 0;
     for (i = 0; i < s->loose_count; i++)
         if (s->loose[i] != skip)
-            closest_test(s->loose[i], ray, tr, &c);
+            rt__closest_test(s->loose[i], ray, tr, &c);
     if (s->bvh.node_count > 0) {
         /* Front to back: at an inner node both children are tested and the
          * nearer entered first; the farther waits on the stack with its
@@ -469,7 +469,7 @@ int rt__scene_closest_skip(const rt_scene *s, const rt_ray *ray, const rt_object
                 uint32_t k;
                 for (k = 0; k < n->count; k++)
                     if (s->bvh_objects[n->index + k] != skip)
-                        closest_test(s->bvh_objects[n->index + k], ray, tr, &c);
+                        rt__closest_test(s->bvh_objects[n->index + k], ray, tr, &c);
             } else {
                 uint32_t l = node + 1, r = n->index;
                 double tl = rt__bvh_enter(&nodes[l], &br, c.hit.t);

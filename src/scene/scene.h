@@ -54,6 +54,22 @@ RT_INTERNAL int rt__scene_closest_deferred(const rt_scene *s, const rt_ray *ray,
 RT_INTERNAL int rt__scene_closest_skip(const rt_scene *s, const rt_ray *ray,
                                        const rt_object *skip, rt__closest *out,
                                        rt__trace *tr);
+/* Tests one object against `ray`, keeping *c if it is the closer hit. */
+RT_INTERNAL void rt__closest_test(const rt_object *o, const rt_ray *ray, rt__trace *tr,
+                                  rt__closest *c);
+
+/* Most rays in one rt__scene_closest_packet call. */
+#define RT_PACKET_MAX 16
+
+/* rt__scene_closest_deferred for n <= RT_PACKET_MAX rays at once, found[i]
+ * its return value for ray i.  Rays with one common start point (camera
+ * rays) whose directions agree in sign on every axis share the BVH's inner
+ * node tests (src/scene/packet.c); any others are traced one by one.  The
+ * hits are those of one-by-one traversal (an exact tie in t between two
+ * objects may go to the other one). */
+RT_INTERNAL void rt__scene_closest_packet(const rt_scene *s, const rt_ray *rays, int n,
+                                          rt__closest *out, int *found, rt__trace *tr);
+
 /* The world hit point and unit normal of a deferred hit, into *hit. */
 RT_INTERNAL void rt__closest_finish(const rt_ray *ray, rt__closest *c, rt_hitinfo *hit);
 

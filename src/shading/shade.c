@@ -81,6 +81,8 @@ static const rt_object *self_skip(const rt__closest *found, int flipped, int out
 
 static rt_color trace(const rt_scene *s, const rt_ray *ray, const rt_object *skip,
                       const rt__path *path, rt__trace *tr);
+static rt_color shade_found(const rt_scene *s, const rt_ray *ray, const rt__closest *hit,
+                            const rt__path *path, rt__trace *tr);
 
 rt_color rt__trace_ray(const rt_scene *s, const rt_ray *ray, const rt__path *path, rt__trace *tr)
 {
@@ -93,14 +95,22 @@ static rt_color trace(const rt_scene *s, const rt_ray *ray, const rt_object *ski
                       const rt__path *path, rt__trace *tr)
 {
     rt__closest found;
+    if (!rt__scene_closest_skip(s, ray, skip, &found, tr))
+        return s->background;
+    return shade_found(s, ray, &found, path, tr);
+}
+
+/* The colour along `ray` whose closest hit is `found`. */
+static rt_color shade_found(const rt_scene *s, const rt_ray *ray, const rt__closest *hit,
+                            const rt__path *path, rt__trace *tr)
+{
+    rt__closest found = *hit;
     rt_hitinfo h;
     const rt_material *mat;
     rt_vec3 d, v;
     rt_color c, kr, kt;
     int entering, flipped;
 
-    if (!rt__scene_closest_skip(s, ray, skip, &found, tr))
-        return s->background;
     mat = rt__object_material(found.is_boolean ? found.hit.object : found.object);
     /* no light and no secondary ray: the hit's geometry is never used */
     if (s->light_count == 0 && opaque_matte(mat))
@@ -174,6 +184,20 @@ rt_color rt__shade(const rt_scene *s, const rt_ray *ray, rt__trace *tr)
     rt__path_init(&primary);
     tr->stats.primary_rays++;
     return rt__trace_ray(s, ray, &primary, tr);
+}
+
+void rt__shade_packet(const rt_scene *s, const rt_ray *rays, int n, rt_color *out,
+                      rt__trace *tr)
+{
+    rt__closest found[RT_PACKET_MAX];
+    int hit[RT_PACKET_MAX], i;
+    rt__path primary;
+    rt__path_init(&primary);
+    rt__scene_closest_packet(s, rays, n, found, hit, tr);
+    for (i = 0; i < n; i++) {
+        tr->stats.primary_rays++;
+        out[i] = hit[i] ? shade_found(s, &rays[i], &found[i], &primary, tr) : s->background;
+    }
 }
 
 rt_status rt_shade(const rt_scene *scene, const rt_ray *ray, rt_color *out)
