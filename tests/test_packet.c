@@ -107,11 +107,81 @@ static void packets_with_axis_aligned_or_diverging_rays_fall_back_exactly(void *
     rt_scene_destroy(s);
 }
 
+/* A scene where every third object lets coloured light through, so the
+ * feelers' filtered light is a product over the surfaces crossed. */
+static rt_scene *random_glass_scene(int n)
+{
+    rt_scene *s = NULL;
+    rt_material glass;
+    int i;
+    rt_material_init(&glass);
+    glass.transparency = rt_color_make(0.9, 0.7, 0.5);
+    assert_int_equal(rt_scene_create(&s), RT_OK);
+    for (i = 0; i < n; i++) {
+        rt_object *o = random_object(i);
+        if (i % 3 == 0)
+            assert_int_equal(rt_object_set_material(o, &glass), RT_OK);
+        assert_int_equal(rt_scene_add_object(s, o), RT_OK);
+    }
+    assert_int_equal(rt_scene_commit(s), RT_OK);
+    return s;
+}
+
+static void shadow_packets_match_one_feeler_at_a_time_bit_for_bit(void **state)
+{
+    rt_scene *s = random_glass_scene(400);
+    long blocked_count = 0, filtered = 0;
+    int k;
+    (void)state;
+    for (k = 0; k < 3000; k++) {
+        rt_ray rays[RT_PACKET_MAX];
+        const rt_object *skip[RT_PACKET_MAX];
+        rt_color got[RT_PACKET_MAX];
+        int blocked[RT_PACKET_MAX], i, n = 1 + k % RT_PACKET_MAX;
+        rt__trace tr;
+        /* start points within `spread` of a base point, all toward one
+         * light; some feelers leave out an object, as shading does */
+        double spread = k % 3 == 0 ? 1e-3 : k % 3 == 1 ? 0.3 : 10.0;
+        rt_vec3 base = rt_vec3_make(uniform(-12, 12), uniform(-12, 12), uniform(-12, 12));
+        rt_vec3 light = rt_vec3_make(uniform(-30, 30), uniform(-30, 30), uniform(-30, 30));
+        for (i = 0; i < n; i++) {
+            rt_vec3 o = rt_vec3_make(base.x + uniform(-spread, spread),
+                                     base.y + uniform(-spread, spread),
+                                     base.z + uniform(-spread, spread));
+            rays[i] = rt_ray_make(o, rt_vec3_sub(light, o));
+            skip[i] = i % 4 == 1 ? s->bvh_objects[(size_t)k % s->object_count] : NULL;
+            got[i] = rt_color_make(1, 0.5, 0.25);
+        }
+        rt__trace_init(&tr);
+        rt__scene_shadow_packet(s, rays, k % 5 == 0 ? NULL : skip, n, &tr, got, blocked);
+        for (i = 0; i < n; i++) {
+            rt_color want = rt_color_make(1, 0.5, 0.25);
+            const rt_object *sk = k % 5 == 0 ? NULL : skip[i];
+            int b = rt__scene_shadow_skip(s, &rays[i], sk, &tr, &want);
+            assert_int_equal(blocked[i], b);
+            blocked_count += b;
+            if (!b) {
+                if (got[i].r != want.r || got[i].g != want.g || got[i].b != want.b)
+                    fail_msg("feeler %d: light (%.17g %.17g %.17g), one at a time (%.17g %.17g %.17g)",
+                             i, got[i].r, got[i].g, got[i].b, want.r, want.g, want.b);
+                filtered += want.r != 1;
+            }
+        }
+        assert_int_equal(tr.status, RT_OK);
+        rt__trace_release(&tr);
+    }
+    /* the suite saw blocked, filtered and clear feelers */
+    assert_true(blocked_count > 1000);
+    assert_true(filtered > 300);
+    rt_scene_destroy(s);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(packets_find_the_hits_of_one_by_one_traversal),
         cmocka_unit_test(packets_with_axis_aligned_or_diverging_rays_fall_back_exactly),
+        cmocka_unit_test(shadow_packets_match_one_feeler_at_a_time_bit_for_bit),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

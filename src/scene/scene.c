@@ -532,8 +532,8 @@ static rt_color crossing(const rt_object *leaf)
 
 /* Crossings of one object by a feeler over (0,1): returns 1 when blocked,
  * else filters *keep by what each crossing lets through. */
-static int shadow_test(const rt_scene *s, const rt_object *o, const rt_ray *ray, rt__trace *tr,
-                       rt_color *keep)
+int rt__shadow_test(const rt_scene *s, const rt_object *o, const rt_ray *ray, rt__trace *tr,
+                    rt_color *keep)
 {
     if (!o->casts_shadow)
         return 0;
@@ -594,7 +594,7 @@ int rt__scene_shadow_skip(const rt_scene *s, const rt_ray *ray, const rt_object 
     rt_color keep = rt_color_make(1, 1, 1);
     size_t i;
     for (i = 0; i < s->loose_count; i++)
-        if (s->loose[i] != skip && shadow_test(s, s->loose[i], ray, tr, &keep))
+        if (s->loose[i] != skip && rt__shadow_test(s, s->loose[i], ray, tr, &keep))
             return 1;
     if (s->bvh.node_count > 0) {
         /* any order will do; stop at the first opaque blocker */
@@ -610,7 +610,7 @@ int rt__scene_shadow_skip(const rt_scene *s, const rt_ray *ray, const rt_object 
                     uint32_t k;
                     for (k = 0; k < n->count; k++) {
                         const rt_object *o = s->bvh_objects[n->index + k];
-                        if (o != skip && shadow_test(s, o, ray, tr, &keep))
+                        if (o != skip && rt__shadow_test(s, o, ray, tr, &keep))
                             return 1;
                     }
                 } else {

@@ -58,17 +58,33 @@ RT_INTERNAL int rt__scene_closest_skip(const rt_scene *s, const rt_ray *ray,
 RT_INTERNAL void rt__closest_test(const rt_object *o, const rt_ray *ray, rt__trace *tr,
                                   rt__closest *c);
 
+/* Crossings of one object by a feeler over (0,1): returns 1 when blocked,
+ * else filters *keep by what each crossing lets through. */
+RT_INTERNAL int rt__shadow_test(const rt_scene *s, const rt_object *o, const rt_ray *ray,
+                                rt__trace *tr, rt_color *keep);
+
 /* Most rays in one rt__scene_closest_packet call. */
 #define RT_PACKET_MAX 16
 
 /* rt__scene_closest_deferred for n <= RT_PACKET_MAX rays at once, found[i]
- * its return value for ray i.  Rays with one common start point (camera
- * rays) whose directions agree in sign on every axis share the BVH's inner
- * node tests (src/scene/packet.c); any others are traced one by one.  The
- * hits are those of one-by-one traversal (an exact tie in t between two
- * objects may go to the other one). */
+ * its return value for ray i.  Rays whose directions agree in sign on every
+ * axis (camera rays through neighbouring pixels) share the BVH's inner node
+ * tests, bounded over their start points and directions
+ * (src/scene/packet.c); any others are traced one by one.  The hits are
+ * those of one-by-one traversal (an exact tie in t between two objects may
+ * go to the other one). */
 RT_INTERNAL void rt__scene_closest_packet(const rt_scene *s, const rt_ray *rays, int n,
                                           rt__closest *out, int *found, rt__trace *tr);
+
+/* rt__scene_shadow_skip for n <= RT_PACKET_MAX feelers at once (skip[i]
+ * for feeler i; skip may be NULL): blocked[i] its return value, light[i]
+ * filtered as it would filter.  Feelers whose directions agree in sign on
+ * every axis share the BVH's inner node tests, bounded over the box of
+ * their start points (src/scene/packet.c); the results are those of one
+ * feeler at a time, bit for bit. */
+RT_INTERNAL void rt__scene_shadow_packet(const rt_scene *s, const rt_ray *rays,
+                                         const rt_object *const *skip, int n,
+                                         rt__trace *tr, rt_color *light, int *blocked);
 
 /* The world hit point and unit normal of a deferred hit, into *hit. */
 RT_INTERNAL void rt__closest_finish(const rt_ray *ray, rt__closest *c, rt_hitinfo *hit);

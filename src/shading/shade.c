@@ -25,40 +25,16 @@ static int opaque_matte(const rt_material *mat)
     return max_channel(mat->reflectivity) <= 0 && max_channel(mat->transparency) <= 0;
 }
 
-/* The local illumination at world hit `h` (normal already facing the viewer
- * v) seen along `ray`; `skip` is the object the feelers leave if they cannot
- * meet it again (they all leave on the normal's side), or NULL. */
-static rt_color shade_local(const rt_scene *s, const rt_ray *ray, const rt_hitinfo *h,
-                            rt_vec3 v, const rt_object *skip, rt__trace *tr)
-{
-    const rt_material *mat = rt__object_material(h->object);
-    double spec_floor = h->object->mat->spec_floor;
-    rt_color c = unlit(s, mat);
-    size_t i;
-    for (i = 0; i < s->light_count; i++) {
-        const rt_light *L = &s->lights[i];
-        rt_vec3 to_light = rt_vec3_sub(L->position, h->point);
-        rt_vec3 sdir = rt_vec3_normalize(to_light);
-        double lambert = rt_vec3_dot(h->normal, sdir), phong;
-        rt_color light = L->color, term;
-        rt_ray feeler;
-        if (!(lambert > 0))
-            continue;            /* light behind the surface: no diffuse, no specular */
-        feeler.start = rt__spawn_origin(ray, h, to_light);
-        feeler.dir = rt_vec3_sub(L->position, feeler.start);
-        tr->stats.shadow_rays++;
-        if (rt__scene_shadow_skip(s, &feeler, skip, tr, &light))
-            continue;
-        term = rt_color_scale(mat->diffuse, lambert);
-        if (spec_floor < 1) {
-            phong = rt_vec3_dot(h->normal, rt_vec3_normalize(rt_vec3_add(sdir, v)));
-            if (phong > spec_floor)      /* see RT_SPECULAR_NEGLIGIBLE */
-                term = rt_color_add(term, rt_color_scale(mat->specular, pow(phong, mat->shininess)));
-        }
-        c = rt_color_add(c, rt_color_mul(light, term));
-    }
-    return c;
-}
+/* A ray's closest hit made ready for shading: world point, unit normal
+ * turned toward the viewer v = −d. */
+typedef struct surface {
+    rt__closest *found; /* the caller's, completed by rt__closest_finish */
+    rt_hitinfo h;
+    const rt_material *mat;
+    rt_vec3 d, v;
+    int flipped;        /* h.normal is the geometric normal reversed */
+    const rt_object *skip_out; /* what rays leaving toward v need not test */
+} surface;
 
 /* The object a ray leaving the hit on the side the shading normal faces
  * (outward: toward the viewer) or the other side cannot meet again, or NULL
@@ -79,14 +55,148 @@ static const rt_object *self_skip(const rt__closest *found, int flipped, int out
     }
 }
 
+/* Fills *sf for the hit `found` of `ray`; returns 0 (with *done set) when
+ * the colour needs no geometry: no light and no secondary ray. */
+static int surface_begin(const rt_scene *s, const rt_ray *ray, rt__closest *found,
+                         surface *sf, rt_color *done)
+{
+    sf->found = found;
+    sf->mat = rt__object_material(found->is_boolean ? found->hit.object : found->object);
+    if (s->light_count == 0 && opaque_matte(sf->mat)) {
+        *done = unlit(s, sf->mat);
+        return 0;
+    }
+    rt__closest_finish(ray, found, &sf->h);
+    sf->d = rt_vec3_normalize(ray->dir);
+    sf->v = rt_vec3_neg(sf->d);
+    /* Shade the side the viewer sees (the inside of an open tube, the
+     * underside of a plane, glass from within): turn the normal toward v. */
+    sf->flipped = rt_vec3_dot(sf->h.normal, sf->v) < 0;
+    if (sf->flipped)
+        sf->h.normal = rt_vec3_neg(sf->h.normal);
+    sf->skip_out = self_skip(found, sf->flipped, 1);
+    return 1;
+}
+
+/* The feeler from the surface toward light L; 0 when L is behind the
+ * surface (no diffuse, no specular, no feeler). */
+static int feeler_make(const rt_ray *ray, const surface *sf, const rt_light *L, rt_ray *feeler,
+                       rt_vec3 *sdir, double *lambert)
+{
+    rt_vec3 to_light = rt_vec3_sub(L->position, sf->h.point);
+    *sdir = rt_vec3_normalize(to_light);
+    *lambert = rt_vec3_dot(sf->h.normal, *sdir);
+    if (!(*lambert > 0))
+        return 0;
+    feeler->start = rt__spawn_origin(ray, &sf->h, to_light);
+    feeler->dir = rt_vec3_sub(L->position, feeler->start);
+    return 1;
+}
+
+/* Lambert + Blinn–Phong of one unblocked light (`light`: its colour after
+ * the feeler's filtering). */
+static rt_color light_term(const surface *sf, rt_vec3 sdir, double lambert, rt_color light)
+{
+    const rt_material *mat = sf->mat;
+    double spec_floor = sf->h.object->mat->spec_floor;
+    rt_color term = rt_color_scale(mat->diffuse, lambert);
+    if (spec_floor < 1) {
+        double phong = rt_vec3_dot(sf->h.normal, rt_vec3_normalize(rt_vec3_add(sdir, sf->v)));
+        if (phong > spec_floor)      /* see RT_SPECULAR_NEGLIGIBLE */
+            term = rt_color_add(term, rt_color_scale(mat->specular, pow(phong, mat->shininess)));
+    }
+    return rt_color_mul(light, term);
+}
+
+/* The local illumination at the surface seen along `ray`. */
+static rt_color shade_local(const rt_scene *s, const rt_ray *ray, const surface *sf,
+                            rt__trace *tr)
+{
+    rt_color c = unlit(s, sf->mat);
+    size_t i;
+    for (i = 0; i < s->light_count; i++) {
+        const rt_light *L = &s->lights[i];
+        rt_color light = L->color;
+        rt_vec3 sdir;
+        double lambert;
+        rt_ray feeler;
+        if (!feeler_make(ray, sf, L, &feeler, &sdir, &lambert))
+            continue;
+        tr->stats.shadow_rays++;
+        /* every feeler leaves on the normal's side */
+        if (rt__scene_shadow_skip(s, &feeler, sf->skip_out, tr, &light))
+            continue;
+        c = rt_color_add(c, light_term(sf, sdir, lambert, light));
+    }
+    return c;
+}
+
 static rt_color trace(const rt_scene *s, const rt_ray *ray, const rt_object *skip,
                       const rt__path *path, rt__trace *tr);
-static rt_color shade_found(const rt_scene *s, const rt_ray *ray, const rt__closest *hit,
-                            const rt__path *path, rt__trace *tr);
 
 rt_color rt__trace_ray(const rt_scene *s, const rt_ray *ray, const rt__path *path, rt__trace *tr)
 {
     return trace(s, ray, NULL, path, tr);
+}
+
+/* The local colour c at the surface plus what its reflected and refracted
+ * rays bring. */
+static rt_color surface_end(const rt_scene *s, const rt_ray *ray, const surface *sf, rt_color c,
+                            const rt__path *path, rt__trace *tr)
+{
+    const rt_material *mat = sf->mat;
+    const rt_hitinfo *h = &sf->h;
+    rt_color kr, kt;
+    int entering = h->is_entering;
+
+    if (path->depth >= s->max_depth)
+        return c;
+    if (opaque_matte(mat))
+        return c;               /* no secondary rays at all */
+    kr = mat->reflectivity;
+    kt = mat->transparency;
+    {
+        rt__path next = *path;
+        rt_vec3 t_dir = sf->v;
+        int tir = 0;
+        double cos_i = rt_vec3_dot(h->normal, sf->v);
+        if (max_channel(kt) > 0) {
+            double n1, n2;
+            rt__path_media(path, entering, mat->ior, &n1, &n2);
+            tir = !rt__refract(sf->d, h->normal, n1 / n2, &t_dir);
+            if (tir) {
+                kr = rt_color_add(kr, kt);     /* all the energy is reflected */
+                kt = rt_color_make(0, 0, 0);
+            } else if (mat->fresnel) {
+                double R = rt__schlick(n1, n2, cos_i, -rt_vec3_dot(h->normal, t_dir));
+                kr = rt_color_add(kr, rt_color_scale(kt, R));
+                kt = rt_color_scale(kt, 1 - R);
+            }
+        }
+        next.depth = path->depth + 1;
+        if (max_channel(kr) * path->weight >= s->min_weight) {
+            rt_ray r;
+            r.dir = rt__reflect(sf->d, h->normal);
+            r.start = rt__spawn_origin(ray, h, r.dir);
+            next.weight = path->weight * max_channel(kr);
+            next.ior_here = path->ior_here;
+            next.ior_outside = path->ior_outside;
+            tr->stats.reflected_rays++;
+            c = rt_color_add(c, rt_color_mul(kr, trace(s, &r, sf->skip_out, &next, tr)));
+        }
+        if (max_channel(kt) * path->weight >= s->min_weight) {
+            rt_ray r;
+            r.dir = t_dir;
+            r.start = rt__spawn_origin(ray, h, r.dir);
+            next.weight = path->weight * max_channel(kt);
+            rt__path_cross(path, entering, mat->ior, &next);
+            tr->stats.refracted_rays++;
+            /* the transmitted ray leaves on the side away from the viewer */
+            c = rt_color_add(c, rt_color_mul(kt, trace(s, &r, self_skip(sf->found, sf->flipped, 0),
+                                                       &next, tr)));
+        }
+    }
+    return c;
 }
 
 /* rt__trace_ray with the object `skip` (the one the ray leaves and cannot
@@ -95,87 +205,13 @@ static rt_color trace(const rt_scene *s, const rt_ray *ray, const rt_object *ski
                       const rt__path *path, rt__trace *tr)
 {
     rt__closest found;
+    surface sf;
+    rt_color c;
     if (!rt__scene_closest_skip(s, ray, skip, &found, tr))
         return s->background;
-    return shade_found(s, ray, &found, path, tr);
-}
-
-/* The colour along `ray` whose closest hit is `found`. */
-static rt_color shade_found(const rt_scene *s, const rt_ray *ray, const rt__closest *hit,
-                            const rt__path *path, rt__trace *tr)
-{
-    rt__closest found = *hit;
-    rt_hitinfo h;
-    const rt_material *mat;
-    rt_vec3 d, v;
-    rt_color c, kr, kt;
-    int entering, flipped;
-
-    mat = rt__object_material(found.is_boolean ? found.hit.object : found.object);
-    /* no light and no secondary ray: the hit's geometry is never used */
-    if (s->light_count == 0 && opaque_matte(mat))
-        return unlit(s, mat);
-    rt__closest_finish(ray, &found, &h);
-    d = rt_vec3_normalize(ray->dir);
-    v = rt_vec3_neg(d);
-    entering = h.is_entering;
-    /* Shade the side the viewer sees (the inside of an open tube, the
-     * underside of a plane, glass from within): turn the normal toward v. */
-    flipped = rt_vec3_dot(h.normal, v) < 0;
-    if (flipped)
-        h.normal = rt_vec3_neg(h.normal);
-    c = shade_local(s, ray, &h, v, self_skip(&found, flipped, 1), tr);
-
-    if (path->depth >= s->max_depth)
+    if (!surface_begin(s, ray, &found, &sf, &c))
         return c;
-    if (opaque_matte(mat))
-        return c;               /* no secondary rays at all */
-    kr = mat->reflectivity;
-    kt = mat->transparency;
-
-    {
-        rt__path next = *path;
-        rt_vec3 t_dir = v;
-        int tir = 0;
-        double cos_i = rt_vec3_dot(h.normal, v);
-        if (max_channel(kt) > 0) {
-            double n1, n2;
-            rt__path_media(path, entering, mat->ior, &n1, &n2);
-            tir = !rt__refract(d, h.normal, n1 / n2, &t_dir);
-            if (tir) {
-                kr = rt_color_add(kr, kt);     /* all the energy is reflected */
-                kt = rt_color_make(0, 0, 0);
-            } else if (mat->fresnel) {
-                double R = rt__schlick(n1, n2, cos_i, -rt_vec3_dot(h.normal, t_dir));
-                kr = rt_color_add(kr, rt_color_scale(kt, R));
-                kt = rt_color_scale(kt, 1 - R);
-            }
-        }
-        next.depth = path->depth + 1;
-        if (max_channel(kr) * path->weight >= s->min_weight) {
-            rt_ray r;
-            r.dir = rt__reflect(d, h.normal);
-            r.start = rt__spawn_origin(ray, &h, r.dir);
-            next.weight = path->weight * max_channel(kr);
-            next.ior_here = path->ior_here;
-            next.ior_outside = path->ior_outside;
-            tr->stats.reflected_rays++;
-            c = rt_color_add(c, rt_color_mul(kr, trace(s, &r, self_skip(&found, flipped, 1),
-                                                       &next, tr)));
-        }
-        if (max_channel(kt) * path->weight >= s->min_weight) {
-            rt_ray r;
-            r.dir = t_dir;
-            r.start = rt__spawn_origin(ray, &h, r.dir);
-            next.weight = path->weight * max_channel(kt);
-            rt__path_cross(path, entering, mat->ior, &next);
-            tr->stats.refracted_rays++;
-            /* the transmitted ray leaves on the side away from the viewer */
-            c = rt_color_add(c, rt_color_mul(kt, trace(s, &r, self_skip(&found, flipped, 0),
-                                                       &next, tr)));
-        }
-    }
-    return c;
+    return surface_end(s, ray, &sf, shade_local(s, ray, &sf, tr), path, tr);
 }
 
 rt_color rt__shade(const rt_scene *s, const rt_ray *ray, rt__trace *tr)
@@ -186,18 +222,99 @@ rt_color rt__shade(const rt_scene *s, const rt_ray *ray, rt__trace *tr)
     return rt__trace_ray(s, ray, &primary, tr);
 }
 
+/* Fewest BVH nodes for which the feelers of a packet are traced together:
+ * below it a tree is so shallow that the packet's bookkeeping costs more
+ * than the inner node tests it saves (measured, docs/performance.md). */
+#define RT_SHADOW_PACKET_MIN_NODES 64
+
+/* The feelers of a packet's surfaces toward one light, traced in packets of
+ * those that leave the same object (neighbouring points of one surface:
+ * close start points, nearly parallel feelers). */
+static void shadow_groups(const rt_scene *s, const rt_ray *feeler, const rt_object *const *skip,
+                          const surface *sf, const int *who, int m, rt__trace *tr,
+                          rt_color *light, int *blocked)
+{
+    rt_ray g[RT_PACKET_MAX];
+    const rt_object *gs[RT_PACKET_MAX];
+    rt_color gl[RT_PACKET_MAX];
+    int idx[RT_PACKET_MAX], gb[RT_PACKET_MAX], done[RT_PACKET_MAX], i, j, k;
+    for (i = 0; i < m; i++)
+        done[i] = 0;
+    for (i = 0; i < m; i++) {
+        const rt_object *o;
+        int n = 0;
+        if (done[i])
+            continue;
+        o = sf[who[i]].found->object;
+        for (j = i; j < m; j++) {
+            if (done[j] || sf[who[j]].found->object != o)
+                continue;
+            done[j] = 1;
+            idx[n] = j;
+            g[n] = feeler[j];
+            gs[n] = skip[j];
+            gl[n++] = light[j];
+        }
+        rt__scene_shadow_packet(s, g, gs, n, tr, gl, gb);
+        for (k = 0; k < n; k++) {
+            light[idx[k]] = gl[k];
+            blocked[idx[k]] = gb[k];
+        }
+    }
+}
+
 void rt__shade_packet(const rt_scene *s, const rt_ray *rays, int n, rt_color *out,
                       rt__trace *tr)
 {
     rt__closest found[RT_PACKET_MAX];
-    int hit[RT_PACKET_MAX], i;
+    surface sf[RT_PACKET_MAX];
+    int hit[RT_PACKET_MAX], live[RT_PACKET_MAX], i;
+    size_t l;
     rt__path primary;
     rt__path_init(&primary);
     rt__scene_closest_packet(s, rays, n, found, hit, tr);
     for (i = 0; i < n; i++) {
         tr->stats.primary_rays++;
-        out[i] = hit[i] ? shade_found(s, &rays[i], &found[i], &primary, tr) : s->background;
+        live[i] = 0;
+        if (!hit[i])
+            out[i] = s->background;
+        else if ((live[i] = surface_begin(s, &rays[i], &found[i], &sf[i], &out[i])) != 0)
+            out[i] = unlit(s, sf[i].mat);
     }
+    if (s->bvh.node_count < RT_SHADOW_PACKET_MIN_NODES) {
+        for (i = 0; i < n; i++)
+            if (live[i])
+                out[i] = surface_end(s, &rays[i], &sf[i], shade_local(s, &rays[i], &sf[i], tr),
+                                     &primary, tr);
+        return;
+    }
+    /* one light at a time, the feelers of the whole packet together; each
+     * surface adds its lights in the same order as shade_local */
+    for (l = 0; l < s->light_count; l++) {
+        const rt_light *L = &s->lights[l];
+        rt_ray feeler[RT_PACKET_MAX];
+        const rt_object *skip[RT_PACKET_MAX];
+        rt_color light[RT_PACKET_MAX];
+        rt_vec3 sdir[RT_PACKET_MAX];
+        double lambert[RT_PACKET_MAX];
+        int who[RT_PACKET_MAX], blocked[RT_PACKET_MAX], m = 0, j;
+        for (i = 0; i < n; i++) {
+            if (!live[i] || !feeler_make(&rays[i], &sf[i], L, &feeler[m], &sdir[m], &lambert[m]))
+                continue;
+            skip[m] = sf[i].skip_out;
+            light[m] = L->color;
+            who[m++] = i;
+        }
+        tr->stats.shadow_rays += (uint64_t)m;
+        shadow_groups(s, feeler, skip, sf, who, m, tr, light, blocked);
+        for (j = 0; j < m; j++)
+            if (!blocked[j])
+                out[who[j]] = rt_color_add(out[who[j]],
+                                           light_term(&sf[who[j]], sdir[j], lambert[j], light[j]));
+    }
+    for (i = 0; i < n; i++)
+        if (live[i])
+            out[i] = surface_end(s, &rays[i], &sf[i], out[i], &primary, tr);
 }
 
 rt_status rt_shade(const rt_scene *scene, const rt_ray *ray, rt_color *out)
