@@ -1,12 +1,16 @@
 /* rt-render: renders a POV-Ray scene file (the subset of docs/scene-format.md)
  * with rt.  Exit codes: 0 ok, 1 scene error, 2 bad command line, 3 I/O error. */
 #define _POSIX_C_SOURCE 200809L
+#define _DEFAULT_SOURCE          /* madvise's MADV_HUGEPAGE on glibc */
 #include <errno.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
+#if defined(__linux__)
+#include <sys/mman.h>
+#endif
 #include <time.h>
 #include <unistd.h>
 #include "rt/rt.h"
@@ -16,6 +20,27 @@
 
 #define MAX_LIST 64
 #define POVRAY_INCLUDE_DIR "/usr/share/povray-3.7/include"
+
+/* The float image, n floats, every one written by the render before it is
+ * read.  A 1080p image is 25 MB: in 4 KiB pages its first touches were ~15 %
+ * of a render's time on a virtual machine (a page fault each), so on Linux
+ * it is asked for in 2 MiB pages where the kernel offers them on request. */
+static float *image_alloc(size_t n)
+{
+#if defined(MADV_HUGEPAGE)
+    const size_t huge = (size_t)2 << 20;
+    size_t bytes = n * sizeof(float);
+    if (bytes >= huge) {
+        void *p = NULL;
+        bytes = (bytes + huge - 1) / huge * huge;
+        if (posix_memalign(&p, huge, bytes) == 0) {
+            (void)madvise(p, bytes, MADV_HUGEPAGE);   /* only a hint */
+            return p;
+        }
+    }
+#endif
+    return calloc(n, sizeof(float));
+}
 
 static void usage(FILE *f)
 {
@@ -220,7 +245,7 @@ int main(int argc, char **argv)
         rc = 1;
         goto release;
     }
-    rgb = calloc((size_t)width * (size_t)height * 3, sizeof *rgb);
+    rgb = image_alloc((size_t)width * (size_t)height * 3);
     if (rgb == NULL) {
         fprintf(stderr, "rt-render: out of memory for a %dx%d image\n", width, height);
         rc = 3;
