@@ -167,6 +167,21 @@ static void to_byte_srgb_matches_definition(void **state)
                          rt__image_srgb_byte_reference(below));
         assert_true(rt__image_srgb_byte_reference(below) < k);
     }
+    /* the first and last float of every bucket (one comparison after the
+     * lookup assumes no bucket holds two thresholds) */
+    for (u = 0; u < RT_SRGB_BUCKETS; u++) {
+        uint32_t e[2];
+        int j;
+        e[0] = RT_SRGB_BUCKET_FIRST + (u << RT_SRGB_BUCKET_SHIFT);
+        e[1] = e[0] + (1u << RT_SRGB_BUCKET_SHIFT) - 1;
+        for (j = 0; j < 2; j++) {
+            float v;
+            memcpy(&v, &e[j], sizeof v);
+            if (v < 1.0f && rt_image_to_byte(v, RT_TRANSFER_SRGB) != rt__image_srgb_byte_reference(v))
+                fail_msg("bucket %u end %a: table %d, definition %d", (unsigned)u, (double)v,
+                         rt_image_to_byte(v, RT_TRANSFER_SRGB), rt__image_srgb_byte_reference(v));
+        }
+    }
     memcpy(&lo, &low, sizeof lo);
     memcpy(&hi, &one, sizeof hi);
     for (u = lo; u < hi; u += 61) {

@@ -56,15 +56,15 @@ static unsigned char sample_to_byte(float v, rt_transfer transfer)
         return 255;
     if (transfer != RT_TRANSFER_LINEAR) {
         /* pow per sample was most of an image write: the byte is the count
-         * of thresholds at or below v, started from v's bucket */
+         * of thresholds at or below v, started from v's bucket, which holds
+         * at most one threshold (the generator checks it) */
         uint32_t u;
         unsigned b;
         memcpy(&u, &v, sizeof u);
         if (u < RT_SRGB_BUCKET_FIRST)
             return 0;                   /* below the first threshold */
         b = rt__srgb_bucket[(u - RT_SRGB_BUCKET_FIRST) >> RT_SRGB_BUCKET_SHIFT];
-        while (v >= rt__srgb_threshold[b + 1])
-            b++;
+        b += v >= rt__srgb_threshold[b + 1];
         return (unsigned char)b;
     }
     /* v is in (0, 1) here, so the sum is positive and truncation is floor

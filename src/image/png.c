@@ -25,6 +25,7 @@
 #if RT_HAVE_PNG
 #include <setjmp.h>
 #include <png.h>
+#include <zlib.h>           /* Z_RLE: libpng-dev depends on zlib1g-dev */
 
 #ifndef PNG_UINT_31_MAX
 #  define PNG_UINT_31_MAX ((png_uint_32)0x7fffffffL)
@@ -43,7 +44,8 @@ static void warning_fn(png_structp png, png_const_charp msg)
 }
 
 /* zlib's speed/size knob (1 fastest … 9 smallest), see write_body */
-#define RT_PNG_ZLIB_LEVEL 3
+#define RT_PNG_ZLIB_LEVEL 1
+#define RT_PNG_ZLIB_STRATEGY Z_RLE
 
 static void raise_limits(png_structp png)
 {
@@ -70,11 +72,14 @@ static rt_status write_body(png_structp png, png_infop info, FILE *fp,
     png_set_IHDR(png, info, (png_uint_32)width, (png_uint_32)height, 8,
                  PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE,
                  PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
-    /* Rendered frames: the Sub filter at zlib level RT_PNG_ZLIB_LEVEL
-     * writes a 1920x1080 seed_scene frame in 0.035 s instead of libpng's
-     * default 0.132 s (adaptive filters, level 6), for a 28 % larger file
-     * (403 kB vs 314 kB) — the encoder was a fifth of rt-render's run. */
+    /* Rendered frames: the Sub filter, zlib level 1 with run-length
+     * matching only (Z_RLE).  A 1920x1080 seed_scene frame: 0.041 s, 395 kB;
+     * level 3 with full matching: 0.053 s, 403 kB; libpng's default
+     * (adaptive filters, level 6): 0.132 s, 314 kB.  spheres_10000: 0.059 s,
+     * 1.23 MB against 0.072 s, 1.05 MB.  The encoder is serial after the
+     * render, so its time counts whole. */
     png_set_compression_level(png, RT_PNG_ZLIB_LEVEL);
+    png_set_compression_strategy(png, RT_PNG_ZLIB_STRATEGY);
     png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_SUB);
     if (transfer == RT_TRANSFER_SRGB)
         png_set_sRGB(png, info, PNG_sRGB_INTENT_PERCEPTUAL);
