@@ -34,6 +34,7 @@ void rt_scene_destroy(rt_scene *scene)
     rt__free(scene->objects);
     rt__free(scene->lights);
     rt__bvh_release(&scene->bvh);
+    rt__light_buffers_release(&scene->light_buffers, scene->light_count);
     rt__free(scene);
 }
 
@@ -347,6 +348,23 @@ static void share_materials(material_set *set, rt_object *o)
     }
 }
 
+static rt_status build_light_buffers(rt_scene *s)
+{
+    size_t n = s->object_count - s->loose_count, i;
+    rt_box *boxes;
+    rt_status st;
+    if (n == 0 || n > RT_LIGHT_BUFFER_MAX_OBJECTS || s->light_count == 0)
+        return RT_OK;
+    boxes = rt__realloc_array(NULL, n, sizeof *boxes);
+    if (boxes == NULL)
+        return RT_ERR_OUT_OF_MEMORY;
+    for (i = 0; i < n; i++)
+        boxes[i] = rt__object_parent_bounds(s->bvh_objects[i]);
+    st = rt__light_buffers_build(&s->light_buffers, s->lights, s->light_count, boxes, n);
+    rt__free(boxes);
+    return st;
+}
+
 rt_status rt_scene_commit(rt_scene *scene)
 {
     size_t i, n = 0, size = 16;
@@ -378,6 +396,11 @@ rt_status rt_scene_commit(rt_scene *scene)
     }
     rt__free(set.slot);
     st = build_acceleration(scene);
+    if (st == RT_OK) {
+        st = build_light_buffers(scene);
+        if (st != RT_OK)
+            rt__bvh_release(&scene->bvh);   /* the next commit builds both */
+    }
     if (st != RT_OK) {
         for (i = 0; i < scene->object_count; i++)
             scene->objects[i]->frozen = 0;
@@ -586,6 +609,38 @@ int rt__shadow_test(const rt_scene *s, const rt_object *o, const rt_ray *ray, rt
 int rt__scene_shadow(const rt_scene *s, const rt_ray *ray, rt__trace *tr, rt_color *light)
 {
     return rt__scene_shadow_skip(s, ray, NULL, tr, light);
+}
+
+int rt__scene_shadow_light(const rt_scene *s, const rt_ray *ray, size_t light,
+                           const rt_object *skip, rt__trace *tr, rt_color *color)
+{
+    const rt__light_buffer *lb;
+    rt_color keep = rt_color_make(1, 1, 1);
+    rt__bvh_ray br;
+    uint32_t cell, k;
+    size_t i;
+    if (s->light_buffers.per_light == NULL)
+        return rt__scene_shadow_skip(s, ray, skip, tr, color);
+    /* the feeler ends at the light: its direction seen from there */
+    cell = rt__light_buffer_cell(rt_vec3_neg(ray->dir));
+    if (cell == RT_LIGHT_BUFFER_NO_CELL)
+        return rt__scene_shadow_skip(s, ray, skip, tr, color);
+    lb = &s->light_buffers.per_light[light];
+    for (i = 0; i < s->loose_count; i++)
+        if (s->loose[i] != skip && rt__shadow_test(s, s->loose[i], ray, tr, &keep))
+            return 1;
+    rt__bvh_ray_init(&br, ray->start, ray->dir);
+    /* in increasing index: the order of the BVH's depth-first walk, so the
+     * filtered light is the same product */
+    for (k = lb->start[cell]; k < lb->start[cell + 1]; k++) {
+        const rt_object *o = s->bvh_objects[lb->items[k]];
+        if (o == skip || rt__bvh_enter(&s->light_buffers.boxes[lb->items[k]], &br, 1.0) == INFINITY)
+            continue;
+        if (rt__shadow_test(s, o, ray, tr, &keep))
+            return 1;
+    }
+    *color = rt_color_mul(*color, keep);
+    return 0;
 }
 
 int rt__scene_shadow_skip(const rt_scene *s, const rt_ray *ray, const rt_object *skip,

@@ -4,6 +4,7 @@
 #include "rt/scene.h"
 #include "scene/object.h"
 #include "scene/bvh.h"
+#include "scene/light_buffer.h"
 
 /* Below this many bounded objects a plain loop would be used instead of the
  * BVH.  Measured (docs/performance.md, 1920×1080 primary rays, median of 5):
@@ -30,6 +31,7 @@ struct rt_scene {
                                    unbounded objects (or all of them when
                                    no BVH is built), in the order added   */
     size_t loose_count;
+    rt__light_buffers light_buffers; /* per light, for few-object scenes    */
     int has_transparency;  /* some material lets shadow feelers through     */
     int committed;
 };
@@ -100,6 +102,11 @@ RT_INTERNAL int rt__scene_closest(const rt_scene *s, const rt_ray *ray, rt_hitin
  * returns 0. */
 RT_INTERNAL int rt__scene_shadow(const rt_scene *s, const rt_ray *ray, rt__trace *tr,
                                  rt_color *light);
+/* rt__scene_shadow_skip for a feeler toward light number `light` (its dir
+ * ends at that light's position): through the light's buffer when the
+ * scene has one, else the BVH.  Same result either way. */
+RT_INTERNAL int rt__scene_shadow_light(const rt_scene *s, const rt_ray *ray, size_t light,
+                                       const rt_object *skip, rt__trace *tr, rt_color *color);
 /* The same with the top-level object `skip` left out (NULL: none). */
 RT_INTERNAL int rt__scene_shadow_skip(const rt_scene *s, const rt_ray *ray,
                                       const rt_object *skip, rt__trace *tr,

@@ -124,7 +124,7 @@ static rt_color shade_local(const rt_scene *s, const rt_ray *ray, const surface 
             continue;
         tr->stats.shadow_rays++;
         /* every feeler leaves on the normal's side */
-        if (rt__scene_shadow_skip(s, &feeler, sf->skip_out, tr, &light))
+        if (rt__scene_shadow_light(s, &feeler, i, sf->skip_out, tr, &light))
             continue;
         c = rt_color_add(c, light_term(sf, sdir, lambert, light));
     }
@@ -281,7 +281,7 @@ void rt__shade_packet(const rt_scene *s, const rt_ray *rays, int n, rt_color *ou
         else if ((live[i] = surface_begin(s, &rays[i], &found[i], &sf[i], &out[i])) != 0)
             out[i] = unlit(s, sf[i].mat);
     }
-    if (s->bvh.node_count < RT_SHADOW_PACKET_MIN_NODES) {
+    if (s->bvh.node_count < RT_SHADOW_PACKET_MIN_NODES || s->light_buffers.per_light != NULL) {
         for (i = 0; i < n; i++)
             if (live[i])
                 out[i] = surface_end(s, &rays[i], &sf[i], shade_local(s, &rays[i], &sf[i], tr),
