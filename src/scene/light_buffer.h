@@ -63,8 +63,10 @@ static inline uint32_t rt__light_buffer_cell(rt_vec3 d)
     }
     if (!(m > 0))
         return RT_LIGHT_BUFFER_NO_CELL;
-    i = (int)((u / m + 1) * (0.5 * RT_LIGHT_BUFFER_RES));
-    j = (int)((v / m + 1) * (0.5 * RT_LIGHT_BUFFER_RES));
+    m = 0.5 * RT_LIGHT_BUFFER_RES / m;      /* one division: the lists' margin
+                                              covers its extra rounding */
+    i = (int)(u * m + 0.5 * RT_LIGHT_BUFFER_RES);
+    j = (int)(v * m + 0.5 * RT_LIGHT_BUFFER_RES);
     if (i > RT_LIGHT_BUFFER_RES - 1) i = RT_LIGHT_BUFFER_RES - 1;
     if (j > RT_LIGHT_BUFFER_RES - 1) j = RT_LIGHT_BUFFER_RES - 1;
     if (i < 0) i = 0;

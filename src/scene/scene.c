@@ -629,10 +629,12 @@ int rt__scene_shadow_light(const rt_scene *s, const rt_ray *ray, size_t light,
     for (i = 0; i < s->loose_count; i++)
         if (s->loose[i] != skip && rt__shadow_test(s, s->loose[i], ray, tr, &keep))
             return 1;
-    rt__bvh_ray_init(&br, ray->start, ray->dir);
     /* in increasing index: the order of the BVH's depth-first walk, so the
      * filtered light is the same product */
-    for (k = lb->start[cell]; k < lb->start[cell + 1]; k++) {
+    k = lb->start[cell];
+    if (k < lb->start[cell + 1])
+        rt__bvh_ray_init(&br, ray->start, ray->dir);    /* (3 divisions) */
+    for (; k < lb->start[cell + 1]; k++) {
         const rt_object *o = s->bvh_objects[lb->items[k]];
         if (o == skip || rt__bvh_enter(&s->light_buffers.boxes[lb->items[k]], &br, 1.0) == INFINITY)
             continue;
