@@ -71,8 +71,10 @@ typedef struct job {
 #endif
 } job;
 
-/* Side of the square of blocks whose rays are traced as one packet. */
-#define RT_RENDER_PACKET_SIDE 4
+/* Side of the square of blocks whose rays are traced as one packet (8:
+ * spheres_10000 1080p 14 % less CPU than 4, seed.pov the same; 2 was worse
+ * than 4 on both; docs/performance.md). */
+#define RT_RENDER_PACKET_SIDE 8
 typedef char rt__render_packet_fits[RT_RENDER_PACKET_SIDE * RT_RENDER_PACKET_SIDE <= RT_PACKET_MAX ? 1 : -1];
 
 /* Fills the pixels of block (bx, by), clipped to [x0,x1) × [y0,y1). */

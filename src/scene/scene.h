@@ -66,7 +66,7 @@ RT_INTERNAL int rt__shadow_test(const rt_scene *s, const rt_object *o, const rt_
                                 rt__trace *tr, rt_color *keep);
 
 /* Most rays in one rt__scene_closest_packet call. */
-#define RT_PACKET_MAX 16
+#define RT_PACKET_MAX 64
 
 /* rt__scene_closest_deferred for n <= RT_PACKET_MAX rays at once, found[i]
  * its return value for ray i.  Rays whose directions agree in sign on every
