@@ -672,6 +672,65 @@ static int png_has_chunk(const unsigned char *data, size_t len, const char *type
     return 0;
 }
 
+/* Bytes made by rt_image_to_bytes and written by rt_image_write_bytes give
+ * the same file, byte for byte, as the float writer. */
+static void write_bytes_gives_the_float_writers_file(void **state)
+{
+    static const char *const paths[][2] = {
+        {TMP("f.ppm"), TMP("b.ppm")}, {TMP("f.png"), TMP("b.png")}};
+    float rgb[W * H * 3];
+    unsigned char bytes[W * H * 3];
+    int k, t;
+    (void)state;
+    make_image(rgb);
+    for (k = 0; k < 2; k++)
+        for (t = 0; t < 2; t++) {
+            rt_transfer tr = t ? RT_TRANSFER_LINEAR : RT_TRANSFER_SRGB;
+            unsigned char *a, *b;
+            size_t na, nb;
+            if (k == 1 && !rt_image_png_supported()) {
+                assert_int_equal(rt_image_write_bytes(paths[k][1], bytes, W, H, tr),
+                                 RT_ERR_UNSUPPORTED);
+                continue;
+            }
+            assert_int_equal(rt_image_to_bytes(rgb, W, H, tr, bytes), RT_OK);
+            assert_int_equal(rt_image_write(paths[k][0], rgb, W, H, tr), RT_OK);
+            assert_int_equal(rt_image_write_bytes(paths[k][1], bytes, W, H, tr), RT_OK);
+            a = read_file(paths[k][0], &na);
+            b = read_file(paths[k][1], &nb);
+            assert_int_equal(na, nb);
+            assert_memory_equal(a, b, na);
+            free(a);
+            free(b);
+            assert_int_equal(remove(paths[k][0]), 0);
+            assert_int_equal(remove(paths[k][1]), 0);
+        }
+}
+
+static void write_bytes_rejects_bad_arguments(void **state)
+{
+    unsigned char bytes[W * H * 3] = {0};
+    FILE *f;
+    (void)state;
+    assert_int_equal(rt_image_write_bytes(TMP("x.pfm"), bytes, W, H, RT_TRANSFER_SRGB),
+                     RT_ERR_INVALID_ARGUMENT);
+    assert_int_equal(rt_image_write_bytes(TMP("x.jpg"), bytes, W, H, RT_TRANSFER_SRGB),
+                     RT_ERR_INVALID_ARGUMENT);
+    assert_int_equal(rt_image_write_bytes(NULL, bytes, W, H, RT_TRANSFER_SRGB),
+                     RT_ERR_INVALID_ARGUMENT);
+    assert_int_equal(rt_image_write_bytes(TMP("x.ppm"), NULL, W, H, RT_TRANSFER_SRGB),
+                     RT_ERR_INVALID_ARGUMENT);
+    assert_int_equal(rt_image_write_bytes(TMP("x.ppm"), bytes, 0, H, RT_TRANSFER_SRGB),
+                     RT_ERR_INVALID_ARGUMENT);
+    assert_int_equal(rt_image_write_bytes(TMP("x.ppm"), bytes, W, H, (rt_transfer)7),
+                     RT_ERR_INVALID_ARGUMENT);
+    assert_int_equal(rt_image_write_bytes(TMP("x.ppm"), bytes, 1 << 30, 1 << 30,
+                                          RT_TRANSFER_SRGB), RT_ERR_IMAGE_TOO_LARGE);
+    /* nothing was created */
+    f = fopen(TMP("x.ppm"), "rb");
+    assert_null(f);
+}
+
 static void png_records_srgb_chunk_or_linear_gamma(void **state)
 {
     const char *path = TMP("chunks.png");
@@ -1023,6 +1082,8 @@ int main(void)
         cmocka_unit_test(malformed_pfm_is_io_error),
         cmocka_unit_test(png_round_trip_equals_bytes_over_255),
         cmocka_unit_test(png_records_srgb_chunk_or_linear_gamma),
+        cmocka_unit_test(write_bytes_gives_the_float_writers_file),
+        cmocka_unit_test(write_bytes_rejects_bad_arguments),
         cmocka_unit_test(png_reader_converts_grey_alpha_palette_16_bit_and_interlaced),
         cmocka_unit_test(truncated_or_corrupt_png_is_io_error),
         cmocka_unit_test(png_without_libpng_is_unsupported),

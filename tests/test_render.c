@@ -1,5 +1,6 @@
 /* rt_render: blocks, regions, argument checks. */
 #include <stdlib.h>
+#include <string.h>
 #include "test_util.h"
 #include "rt/render.h"
 
@@ -100,6 +101,48 @@ static void render_regions_compose_to_the_whole_image(void **state)
     }
     free(whole);
     free(parts);
+    rt_scene_destroy(s);
+}
+
+/* region_only: each part in a buffer of its own size, rows of x1 − x0
+ * pixels, is the same pixels as the whole render; nothing is written past
+ * the part's own buffer. */
+static void render_region_only_fills_a_buffer_of_the_region(void **state)
+{
+    enum { W = 41, H = 29 };
+    rt_scene *s = one_sphere();
+    rt_camera cam = cam_for(W, H);
+    rt_render_options o;
+    float *whole = calloc(W * H * 3, sizeof *whole);
+    int b, x, yb;
+    (void)state;
+    for (b = 1; b <= 5; b += 2) {
+        static const int xs[] = {0, 7, 20, 33, 41}, ys[] = {0, 11, 29};
+        rt_render_options_init(&o, W, H);
+        o.block_size = b;
+        o.threads = 2;
+        assert_int_equal(rt_render(s, &cam, &o, whole), RT_OK);
+        for (x = 0; x < 4; x++)
+            for (yb = 0; yb < 2; yb++) {
+                int w = xs[x + 1] - xs[x], h = ys[yb + 1] - ys[yb], r, guard = 9;
+                float *part = malloc(sizeof(float) * ((size_t)w * h * 3 + guard));
+                int k;
+                for (k = 0; k < guard; k++)
+                    part[w * h * 3 + k] = -7.0f;
+                o.x0 = xs[x]; o.x1 = xs[x + 1];
+                o.y0 = ys[yb]; o.y1 = ys[yb + 1];
+                o.region_only = 1;
+                assert_int_equal(rt_render(s, &cam, &o, part), RT_OK);
+                for (r = 0; r < h; r++)
+                    assert_true(memcmp(part + (size_t)r * w * 3,
+                                       whole + ((size_t)(ys[yb] + r) * W + xs[x]) * 3,
+                                       sizeof(float) * w * 3) == 0);
+                for (k = 0; k < guard; k++)
+                    assert_true(part[w * h * 3 + k] == -7.0f);
+                free(part);
+            }
+    }
+    free(whole);
     rt_scene_destroy(s);
 }
 
@@ -263,6 +306,7 @@ int main(void)
         cmocka_unit_test(render_block_one_samples_every_pixel_centre),
         cmocka_unit_test(render_regions_compose_to_the_whole_image),
         cmocka_unit_test(render_region_leaves_other_pixels_untouched),
+        cmocka_unit_test(render_region_only_fills_a_buffer_of_the_region),
         cmocka_unit_test(render_bad_arguments_are_refused_and_buffer_untouched),
         cmocka_unit_test(render_threads_give_the_same_image),
         cmocka_unit_test(render_reports_progress_and_counts_rays),

@@ -55,9 +55,10 @@ RT_API rt_status rt_image_to_bytes(const float *rgb, int width, int height,
 
 RT_API rt_status rt_image_write_ppm(const char *path, const float *rgb,
                                     int width, int height, rt_transfer transfer);
-/* PNG is written for speed (zlib level 3, the Sub filter): about 4x faster
- * than libpng's defaults for files about 30 % larger on rendered frames;
- * recompress with an optimiser when size matters. */
+/* PNG is written for speed (zlib level 1 with run-length matching, the Sub
+ * filter): about 3x faster than libpng's defaults for files about 25 %
+ * larger on rendered frames; recompress with an optimiser when size
+ * matters. */
 RT_API rt_status rt_image_write_png(const char *path, const float *rgb,
                                     int width, int height, rt_transfer transfer);
 RT_API rt_status rt_image_write_pfm(const char *path, const float *rgb,
@@ -71,6 +72,18 @@ RT_API int rt_image_png_supported(void);
  * PFM. */
 RT_API rt_status rt_image_write(const char *path, const float *rgb,
                                 int width, int height, rt_transfer transfer);
+
+/* Writes 8-bit RGB (width*height*3 bytes, row 0 at the top, as made by
+ * rt_image_to_bytes with `transfer`) as PPM or PNG, picked by the path's
+ * extension; `transfer` is recorded where the format has a place for it
+ * (PNG's sRGB or gAMA chunk).  For callers that convert an image in parts
+ * (a render in bands) and so never hold it as floats.  The caller keeps
+ * `bytes`.  RT_ERR_INVALID_ARGUMENT for a NULL argument, a bad transfer or
+ * another extension (PFM holds floats only), RT_ERR_IMAGE_TOO_LARGE,
+ * RT_ERR_OUT_OF_MEMORY, RT_ERR_IO (a partly written file is removed),
+ * RT_ERR_UNSUPPORTED for PNG in a build without libpng. */
+RT_API rt_status rt_image_write_bytes(const char *path, const unsigned char *bytes,
+                                      int width, int height, rt_transfer transfer);
 
 /* Reading back, for tests and tools.  The format is recognised from the
  * file's contents (its magic number), not its name:

@@ -54,16 +54,23 @@ typedef struct rt_render_options {
     rt_progress_fn progress; /* optional, NULL by default                   */
     void *progress_user;
     rt_render_stats *stats;  /* optional: counters added into *stats        */
+    int region_only;       /* 0 (default): rgb is the whole width × height
+                              image; 1: rgb holds just the region, rows of
+                              x1 − x0 pixels from (x0, y0), so a caller can
+                              render a large image in bands through a small
+                              buffer (the pixels are the same either way) */
 } rt_render_options;
 
 /* Defaults: block_size 1, the whole width × height image, one thread,
- * tiles of 32, no progress callback, no stats. */
+ * tiles of 32, no progress callback, no stats, a whole-image buffer. */
 RT_API void rt_render_options_init(rt_render_options *opts, int width, int height);
 
 /*
  * Renders the region of the image into `rgb`, a caller-owned buffer of
  * width * height * 3 floats laid out rgb[(y * width + x) * 3 + c], row 0 at
- * the top; pixels outside the region are not touched.  The colours are
+ * the top (with region_only: (x1 − x0) * (y1 − y0) * 3 floats laid out
+ * rgb[((y − y0) * (x1 − x0) + x − x0) * 3 + c]); pixels outside the region
+ * are not touched.  The colours are
  * linear and not clamped.
  * Errors (buffer untouched): RT_ERR_INVALID_ARGUMENT (NULL; width, height
  * < 1; block_size < 1 or larger than the image; a region outside the image

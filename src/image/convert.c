@@ -102,3 +102,13 @@ rt_status rt_image_to_bytes(const float *rgb, int width, int height,
     rt__image_samples_to_bytes(rgb, n, transfer, bytes);
     return RT_OK;
 }
+
+const unsigned char *rt__image_source_row(const rt__image_source *src, int y, int width,
+                                          unsigned char *row)
+{
+    size_t row_len = (size_t)width * 3u;
+    if (src->bytes != NULL)
+        return src->bytes + (size_t)y * row_len;
+    rt__image_samples_to_bytes(src->rgb + (size_t)y * row_len, row_len, src->transfer, row);
+    return row;
+}

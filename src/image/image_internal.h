@@ -29,6 +29,27 @@ RT_IMAGE_INTERNAL unsigned char rt__image_srgb_byte_reference(float v);
 RT_IMAGE_INTERNAL void rt__image_samples_to_bytes(const float *src, size_t n,
                                                   rt_transfer transfer, unsigned char *dst);
 
+/* What a writer writes: floats to convert, or bytes already converted
+ * (exactly one of the two pointers is set), and their transfer curve. */
+typedef struct rt__image_source {
+    const float *rgb;
+    const unsigned char *bytes;
+    rt_transfer transfer;
+} rt__image_source;
+
+/* Row y of `src` as width * 3 bytes: a pointer into src->bytes, or `row`
+ * filled from src->rgb. */
+RT_IMAGE_INTERNAL const unsigned char *rt__image_source_row(const rt__image_source *src, int y,
+                                                            int width, unsigned char *row);
+
+/* The PPM and PNG writers over a source (arguments checked by the caller). */
+RT_IMAGE_INTERNAL rt_status rt__image_write_ppm_source(const char *path,
+                                                       const rt__image_source *src,
+                                                       int width, int height);
+RT_IMAGE_INTERNAL rt_status rt__image_write_png_source(const char *path,
+                                                       const rt__image_source *src,
+                                                       int width, int height);
+
 /* 1 if `transfer` is one of the rt_transfer enumerators. */
 RT_IMAGE_INTERNAL int rt__image_transfer_valid(rt_transfer transfer);
 

@@ -59,10 +59,9 @@ static void raise_limits(png_structp png)
 }
 
 static rt_status write_body(png_structp png, png_infop info, FILE *fp,
-                            const float *rgb, int width, int height,
-                            rt_transfer transfer, unsigned char *row)
+                            const rt__image_source *src, int width, int height,
+                            unsigned char *row)
 {
-    size_t row_len = (size_t)width * 3u;
     int y;
 
     if (setjmp(png_jmpbuf(png)))
@@ -81,16 +80,13 @@ static rt_status write_body(png_structp png, png_infop info, FILE *fp,
     png_set_compression_level(png, RT_PNG_ZLIB_LEVEL);
     png_set_compression_strategy(png, RT_PNG_ZLIB_STRATEGY);
     png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_SUB);
-    if (transfer == RT_TRANSFER_SRGB)
+    if (src->transfer == RT_TRANSFER_SRGB)
         png_set_sRGB(png, info, PNG_sRGB_INTENT_PERCEPTUAL);
     else
         png_set_gAMA_fixed(png, info, (png_fixed_point)100000);
     png_write_info(png, info);
-    for (y = 0; y < height; ++y) {
-        const float *src = rgb + (size_t)y * row_len;
-        rt__image_samples_to_bytes(src, row_len, transfer, row);
-        png_write_row(png, row);
-    }
+    for (y = 0; y < height; ++y)
+        png_write_row(png, rt__image_source_row(src, y, width, row));
     png_write_end(png, NULL);
     return RT_OK;
 }
@@ -104,20 +100,29 @@ int rt_image_png_supported(void)
 rt_status rt_image_write_png(const char *path, const float *rgb, int width,
                              int height, rt_transfer transfer)
 {
+    rt__image_source src;
     rt_status st;
-#if RT_HAVE_PNG
-    unsigned char *row;
-    png_structp png;
-    png_infop info;
-    FILE *fp;
-#endif
-
     if (path == NULL || !rt__image_transfer_valid(transfer))
         return RT_ERR_INVALID_ARGUMENT;
     st = rt__image_check_size(rgb, width, height);
     if (st != RT_OK)
         return st;
+    src.rgb = rgb;
+    src.bytes = NULL;
+    src.transfer = transfer;
+    return rt__image_write_png_source(path, &src, width, height);
+}
+
+rt_status rt__image_write_png_source(const char *path, const rt__image_source *src, int width,
+                                     int height)
+{
 #if RT_HAVE_PNG
+    rt_status st;
+    unsigned char *row;
+    png_structp png;
+    png_infop info;
+    FILE *fp;
+
     row = rt_malloc((size_t)width * 3u);
     if (row == NULL)
         return RT_ERR_OUT_OF_MEMORY;
@@ -139,11 +144,12 @@ rt_status rt_image_write_png(const char *path, const float *rgb, int width,
         rt_free(row);
         return RT_ERR_IO;
     }
-    st = write_body(png, info, fp, rgb, width, height, transfer, row);
+    st = write_body(png, info, fp, src, width, height, row);
     png_destroy_write_struct(&png, &info);
     rt_free(row);
     return rt__image_close_write(fp, path, st);
 #else
+    (void)path; (void)src; (void)width; (void)height;
     return RT_ERR_UNSUPPORTED;
 #endif
 }

@@ -13,19 +13,28 @@
 rt_status rt_image_write_ppm(const char *path, const float *rgb, int width,
                              int height, rt_transfer transfer)
 {
-    unsigned char *row;
-    size_t row_len;
-    FILE *fp;
+    rt__image_source src;
     rt_status st;
-    int y;
-
     if (path == NULL || !rt__image_transfer_valid(transfer))
         return RT_ERR_INVALID_ARGUMENT;
     st = rt__image_check_size(rgb, width, height);
     if (st != RT_OK)
         return st;
+    src.rgb = rgb;
+    src.bytes = NULL;
+    src.transfer = transfer;
+    return rt__image_write_ppm_source(path, &src, width, height);
+}
 
-    row_len = (size_t)width * 3u;
+rt_status rt__image_write_ppm_source(const char *path, const rt__image_source *src, int width,
+                                     int height)
+{
+    unsigned char *row;
+    size_t row_len = (size_t)width * 3u;
+    FILE *fp;
+    rt_status st = RT_OK;
+    int y;
+
     row = rt_malloc(row_len);
     if (row == NULL)
         return RT_ERR_OUT_OF_MEMORY;
@@ -34,15 +43,11 @@ rt_status rt_image_write_ppm(const char *path, const float *rgb, int width,
         rt_free(row);
         return RT_ERR_IO;
     }
-
     if (fprintf(fp, "P6\n%d %d\n255\n", width, height) < 0)
         st = RT_ERR_IO;
-    for (y = 0; st == RT_OK && y < height; ++y) {
-        const float *src = rgb + (size_t)y * row_len;
-        rt__image_samples_to_bytes(src, row_len, transfer, row);
-        if (fwrite(row, 1, row_len, fp) != row_len)
+    for (y = 0; st == RT_OK && y < height; ++y)
+        if (fwrite(rt__image_source_row(src, y, width, row), 1, row_len, fp) != row_len)
             st = RT_ERR_IO;
-    }
     rt_free(row);
     return rt__image_close_write(fp, path, st);
 }

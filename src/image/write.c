@@ -55,3 +55,26 @@ rt_status rt_image_write(const char *path, const float *rgb, int width,
         return rt_image_write_pfm(path, rgb, width, height);
     return RT_ERR_INVALID_ARGUMENT;
 }
+
+rt_status rt_image_write_bytes(const char *path, const unsigned char *bytes, int width,
+                               int height, rt_transfer transfer)
+{
+    rt__image_source src;
+    const char *ext;
+    rt_status st;
+
+    if (path == NULL || !rt__image_transfer_valid(transfer))
+        return RT_ERR_INVALID_ARGUMENT;
+    ext = extension(path);
+    if (ext == NULL || !(ext_is(ext, "ppm") || ext_is(ext, "png")))
+        return RT_ERR_INVALID_ARGUMENT;
+    st = rt__image_check_size(bytes, width, height);
+    if (st != RT_OK)
+        return st;
+    src.rgb = NULL;
+    src.bytes = bytes;
+    src.transfer = transfer;
+    if (ext_is(ext, "ppm"))
+        return rt__image_write_ppm_source(path, &src, width, height);
+    return rt__image_write_png_source(path, &src, width, height);
+}

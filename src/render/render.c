@@ -56,6 +56,7 @@ typedef struct job {
     rt__camera_frame frame;
     const rt_render_options *o;
     float *rgb;
+    int buf_x0, buf_y0, buf_width;  /* the pixel at rgb[0], and the row length */
     int tile;                 /* tile side in pixels, whole blocks          */
     int tx0, ty0, tiles_x;    /* tile grid over the region, image-aligned   */
     int tile_count;
@@ -89,11 +90,12 @@ static void fill_block(const job *j, int bx, int by, int x0, int y0, int x1, int
     if (py0 < y0) py0 = y0;
     if (py1 > y1) py1 = y1;
     for (y = py0; y < py1; y++) {
-        float *row = j->rgb + ((size_t)y * (size_t)o->width) * 3;
+        float *row = j->rgb + ((size_t)(y - j->buf_y0) * (size_t)j->buf_width) * 3;
         for (x = px0; x < px1; x++) {
-            row[3 * x + 0] = (float)c.r;
-            row[3 * x + 1] = (float)c.g;
-            row[3 * x + 2] = (float)c.b;
+            float *p = row + 3 * (size_t)(x - j->buf_x0);
+            p[0] = (float)c.r;
+            p[1] = (float)c.g;
+            p[2] = (float)c.b;
         }
     }
 }
@@ -220,6 +222,9 @@ rt_status rt_render(const rt_scene *scene, const rt_camera *cam,
     rt__camera_prepare(cam, o->width, o->height, &j.frame);
     j.o = o;
     j.rgb = rgb;
+    j.buf_x0 = o->region_only ? o->x0 : 0;
+    j.buf_y0 = o->region_only ? o->y0 : 0;
+    j.buf_width = o->region_only ? o->x1 - o->x0 : o->width;
     /* whole blocks per tile, so no block is shaded twice */
     j.tile = (o->tile_size + o->block_size - 1) / o->block_size * o->block_size;
     if (j.tile > o->width && j.tile > o->height)

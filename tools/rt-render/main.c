@@ -21,26 +21,30 @@
 #define MAX_LIST 64
 #define POVRAY_INCLUDE_DIR "/usr/share/povray-3.7/include"
 
-/* The float image, n floats, every one written by the render before it is
- * read.  A 1080p image is 25 MB: in 4 KiB pages its first touches were ~15 %
- * of a render's time on a virtual machine (a page fault each), so on Linux
- * it is asked for in 2 MiB pages where the kernel offers them on request. */
-static float *image_alloc(size_t n)
+/* A large image buffer of `bytes` bytes, every one written by the render
+ * before it is read.  A 1080p float image is 25 MB: in 4 KiB pages its
+ * first touches were ~15 % of a render's time on a virtual machine (a page
+ * fault each), so on Linux it is asked for in 2 MiB pages where the kernel
+ * offers them on request.  Freed with free(). */
+static void *image_alloc(size_t bytes)
 {
 #if defined(MADV_HUGEPAGE)
     const size_t huge = (size_t)2 << 20;
-    size_t bytes = n * sizeof(float);
     if (bytes >= huge) {
         void *p = NULL;
-        bytes = (bytes + huge - 1) / huge * huge;
-        if (posix_memalign(&p, huge, bytes) == 0) {
-            (void)madvise(p, bytes, MADV_HUGEPAGE);   /* only a hint */
+        size_t whole = (bytes + huge - 1) / huge * huge;
+        if (posix_memalign(&p, huge, whole) == 0) {
+            (void)madvise(p, whole, MADV_HUGEPAGE);   /* only a hint */
             return p;
         }
     }
 #endif
-    return calloc(n, sizeof(float));
+    return malloc(bytes ? bytes : 1);
 }
+
+/* Rows rendered at a time when the output is 8-bit (then only the bytes are
+ * kept whole): 64 rows of 1080p floats are 1.5 MB, reused. */
+#define RT_RENDER_TOOL_BAND 64
 
 static void usage(FILE *f)
 {
@@ -124,6 +128,8 @@ int main(int argc, char **argv)
     tool_render r;
     double t0, t1, t2, t3;
     float *rgb = NULL;
+    unsigned char *bytes = NULL;
+    int is_pfm = 0, banded = 0, band_rows = RT_RENDER_TOOL_BAND;
     int a;
 
     for (a = 1; a < argc; a++) {
@@ -245,8 +251,21 @@ int main(int argc, char **argv)
         rc = 1;
         goto release;
     }
-    rgb = image_alloc((size_t)width * (size_t)height * 3);
-    if (rgb == NULL) {
+    {
+        const char *dot = strrchr(out_path, '.');
+        is_pfm = !strcmp(dot, ".pfm") || !strcmp(dot, ".PFM");
+    }
+    /* one ray per pixel or block into an 8-bit file: band by band */
+    banded = !is_pfm && aa <= 1;
+    band_rows = (RT_RENDER_TOOL_BAND + block - 1) / block * block;
+    if (banded) {
+        rgb = malloc((size_t)width * (size_t)(band_rows < height ? band_rows : height) * 3 *
+                     sizeof *rgb);
+        bytes = image_alloc((size_t)width * (size_t)height * 3);
+    } else {
+        rgb = image_alloc((size_t)width * (size_t)height * 3 * sizeof *rgb);
+    }
+    if (rgb == NULL || (banded && bytes == NULL)) {
         fprintf(stderr, "rt-render: out of memory for a %dx%d image\n", width, height);
         rc = 3;
         goto release;
@@ -263,6 +282,10 @@ int main(int argc, char **argv)
     r.threads = threads;
     r.progress = isatty(2);
     r.rgb = rgb;
+    r.bytes = banded ? bytes : NULL;
+    r.band_rows = band_rows;
+    r.transfer = gamma > 0 ? RT_TRANSFER_LINEAR : RT_TRANSFER_SRGB;
+    r.gamma = gamma;
     st = tool_render_run(&r);
     t3 = now();
     if (st != RT_OK) {
@@ -270,25 +293,16 @@ int main(int argc, char **argv)
         rc = 1;
         goto release;
     }
-    if (gamma > 0 && fabs(gamma - 1.0) > 1e-12) {
-        size_t k, n = (size_t)width * (size_t)height * 3;
-        for (k = 0; k < n; k++)
-            rgb[k] = rgb[k] > 0 ? (float)pow(rgb[k] > 1 ? 1.0 : rgb[k], 1.0 / gamma) : 0.0f;
-    }
-    {
-        const char *dot = strrchr(out_path, '.');
-        rt_transfer tr = (gamma > 0) ? RT_TRANSFER_LINEAR : RT_TRANSFER_SRGB;
-        float *img = rgb;
-        st = RT_OK;
-        if ((!strcmp(dot, ".pfm") || !strcmp(dot, ".PFM")) && gamma > 0 && fabs(gamma - 1.0) > 1e-12) {
-            fprintf(stderr, "rt-render: note: PFM is always linear; --gamma ignored\n");
-        }
-        st = rt_image_write(out_path, img, width, height, tr);
-        if (st != RT_OK) {
-            fprintf(stderr, "rt-render: cannot write '%s': %s\n", out_path, rt_status_string(st));
-            rc = 3;
-            goto release;
-        }
+    if (is_pfm && gamma > 0 && fabs(gamma - 1.0) > 1e-12)
+        fprintf(stderr, "rt-render: note: PFM is always linear; --gamma ignored\n");
+    else if (!banded)
+        tool_apply_gamma(rgb, (size_t)width * (size_t)height * 3, gamma);
+    st = banded ? rt_image_write_bytes(out_path, bytes, width, height, r.transfer)
+                : rt_image_write(out_path, rgb, width, height, r.transfer);
+    if (st != RT_OK) {
+        fprintf(stderr, "rt-render: cannot write '%s': %s\n", out_path, rt_status_string(st));
+        rc = 3;
+        goto release;
     }
     if (stats) {
         double rt_s = t3 - t2;
@@ -318,6 +332,7 @@ release:
     rt_sdl_scene_release(&sc);
 done:
     free(rgb);
+    free(bytes);
     for (i = 0; i < ndef; i++)
         free(def_buf[i]);
     return rc;

@@ -5,6 +5,7 @@
  * thread count; adaptive mode takes one centre sample everywhere and then
  * N x N samples where a neighbour differs by more than a threshold. */
 #define _POSIX_C_SOURCE 200809L
+#include <math.h>
 #include <pthread.h>
 #include <stdint.h>
 #include <stdio.h>
@@ -20,6 +21,7 @@ typedef struct shared {
     int pass;            /* 0: first pass, 1: adaptive refinement */
     unsigned char *refine;
     unsigned long long rays, rays_total;
+    int band_y0, band_rows;   /* the band being rendered (0 rows: none) */
     double t0, last_draw;
     rt_status status;
 } shared;
@@ -158,11 +160,24 @@ static void *worker(void *arg)
     }
 }
 
+void tool_apply_gamma(float *rgb, size_t n, double gamma)
+{
+    size_t k;
+    if (!(gamma > 0) || fabs(gamma - 1.0) <= 1e-12)
+        return;
+    for (k = 0; k < n; k++)
+        rgb[k] = rgb[k] > 0 ? (float)pow(rgb[k] > 1 ? 1.0 : rgb[k], 1.0 / gamma) : 0.0f;
+}
+
 static int on_progress(const rt_progress_args *a)
 {
     shared *sh = a->user;
-    sh->rows_done = (int)(a->fraction * sh->total_rows);
-    sh->rays = (unsigned long long)(a->fraction * (double)sh->rays_total);
+    /* a.fraction is of the current band (the whole image without bands) */
+    double f = sh->band_rows > 0
+                   ? (sh->band_y0 + a->fraction * sh->band_rows) / (double)sh->total_rows
+                   : a->fraction;
+    sh->rows_done = (int)(f * sh->total_rows);
+    sh->rays = (unsigned long long)(f * (double)sh->rays_total);
     draw(sh, 0);
     return 0;
 }
@@ -189,7 +204,28 @@ static rt_status run_whole(shared *sh)
         o.progress = on_progress;
         o.progress_user = sh;
     }
-    st = rt_render(r->scene, r->cam, &o, r->rgb);
+    if (r->bytes == NULL) {
+        st = rt_render(r->scene, r->cam, &o, r->rgb);
+    } else {
+        /* band by band through r->rgb, each converted to bytes at once: a
+         * 1080p float image is 25 MB of fresh pages, its bytes 6 MB */
+        int y0;
+        st = RT_OK;
+        o.region_only = 1;
+        for (y0 = 0; st == RT_OK && y0 < r->height; y0 += r->band_rows) {
+            int rows = r->height - y0 < r->band_rows ? r->height - y0 : r->band_rows;
+            sh->band_y0 = y0;
+            sh->band_rows = rows;
+            o.y0 = y0;
+            o.y1 = y0 + rows;
+            st = rt_render(r->scene, r->cam, &o, r->rgb);
+            if (st == RT_OK) {
+                tool_apply_gamma(r->rgb, (size_t)r->width * (size_t)rows * 3, r->gamma);
+                st = rt_image_to_bytes(r->rgb, r->width, rows, r->transfer,
+                                       r->bytes + (size_t)y0 * (size_t)r->width * 3);
+            }
+        }
+    }
     if (st == RT_OK) {
         sh->rays = sh->rays_total;
         sh->rows_done = sh->total_rows;

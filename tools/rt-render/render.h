@@ -1,7 +1,9 @@
 /* rt-render: the sampling loop (anti-aliasing, threads, progress). */
 #ifndef RT_RENDER_TOOL_H
 #define RT_RENDER_TOOL_H
+#include <stddef.h>
 #include "rt/rt.h"
+#include "rt/image.h"
 
 typedef struct tool_render {
     const rt_scene *scene;
@@ -13,7 +15,13 @@ typedef struct tool_render {
     int block;           /* block size (aa == 1 only)                         */
     int threads;
     int progress;        /* draw a progress bar on stderr                     */
-    float *rgb;          /* out: width * height * 3                           */
+    float *rgb;          /* out: width * height * 3; or, when `bytes` is set,
+                            a band of band_rows rows the render goes through  */
+    unsigned char *bytes;/* out, optional (one ray per pixel or block only):
+                            width * height * 3 bytes, converted band by band  */
+    int band_rows;
+    rt_transfer transfer;/* of `bytes`                                        */
+    double gamma;        /* > 0 and not 1: floats raised to 1/gamma first     */
     /* results */
     unsigned long long primary_rays;
     rt_render_stats stats;   /* rays by kind, shape tests (zero it first)  */
@@ -21,6 +29,9 @@ typedef struct tool_render {
     rt_status status;
 } tool_render;
 
-/* Renders into r->rgb; returns r->status. */
+/* rgb[0..n) raised to 1/gamma (clamped to [0, 1]) unless gamma is 0 or 1. */
+void tool_apply_gamma(float *rgb, size_t n, double gamma);
+
+/* Renders into r->rgb (and r->bytes); returns r->status. */
 rt_status tool_render_run(tool_render *r);
 #endif
