@@ -71,16 +71,6 @@ void rt__camera_prepare(const rt_camera *cam, int width, int height, rt__camera_
     f->by = 2.0 * f->H / height;
 }
 
-rt_ray rt__camera_frame_ray(const rt__camera_frame *f, double x, double y)
-{
-    const rt_camera *cam = f->cam;
-    double a = x * f->ax - f->W, b = f->H - y * f->by;
-    rt_vec3 d = rt_vec3_neg(cam->n);
-    d = rt_vec3_add_scaled(d, cam->u, a);
-    d = rt_vec3_add_scaled(d, cam->v, b);
-    return rt_ray_make(cam->eye, d);
-}
-
 rt_ray rt_camera_ray(const rt_camera *cam, int width, int height, double x, double y)
 {
     rt__camera_frame f;
