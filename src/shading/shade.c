@@ -93,9 +93,12 @@ static int feeler_make(const rt_ray *ray, const surface *sf, const rt_light *L, 
     return 1;
 }
 
-/* Lambert + Blinn–Phong of one unblocked light (`light`: its colour after
- * the feeler's filtering). */
-static rt_color light_term(const surface *sf, rt_vec3 sdir, double lambert, rt_color light)
+/* Adds to *c the Lambert + Blinn–Phong of one unblocked light (`light`:
+ * its colour after the feeler's filtering).  (Into *c, not returned: a
+ * 24-byte struct comes back through memory and was reloaded with a
+ * store-forwarding stall.) */
+static void add_light_term(const surface *sf, rt_vec3 sdir, double lambert, rt_color light,
+                           rt_color *c)
 {
     const rt_material *mat = sf->mat;
     double spec_floor = sf->h.object->mat->spec_floor;
@@ -105,7 +108,9 @@ static rt_color light_term(const surface *sf, rt_vec3 sdir, double lambert, rt_c
         if (phong > spec_floor)      /* see RT_SPECULAR_NEGLIGIBLE */
             term = rt_color_add(term, rt_color_scale(mat->specular, pow(phong, mat->shininess)));
     }
-    return rt_color_mul(light, term);
+    c->r += light.r * term.r;
+    c->g += light.g * term.g;
+    c->b += light.b * term.b;
 }
 
 /* The local illumination at the surface seen along `ray`. */
@@ -126,7 +131,7 @@ static rt_color shade_local(const rt_scene *s, const rt_ray *ray, const surface 
         /* every feeler leaves on the normal's side */
         if (rt__scene_shadow_light(s, &feeler, i, sf->skip_out, tr, &light))
             continue;
-        c = rt_color_add(c, light_term(sf, sdir, lambert, light));
+        add_light_term(sf, sdir, lambert, light, &c);
     }
     return c;
 }
@@ -309,8 +314,7 @@ void rt__shade_packet(const rt_scene *s, const rt_ray *rays, int n, rt_color *ou
         shadow_groups(s, feeler, skip, sf, who, m, tr, light, blocked);
         for (j = 0; j < m; j++)
             if (!blocked[j])
-                out[who[j]] = rt_color_add(out[who[j]],
-                                           light_term(&sf[who[j]], sdir[j], lambert[j], light[j]));
+                add_light_term(&sf[who[j]], sdir[j], lambert[j], light[j], &out[who[j]]);
     }
     for (i = 0; i < n; i++)
         if (live[i])
