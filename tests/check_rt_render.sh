@@ -40,6 +40,13 @@ expect 0 "-D overrides an #ifndef default" -- "$rr" "$tmp/ball.pov" -o "$tmp/sma
 must "-D changed the image" sh -c "! cmp -s '$tmp/t1.ppm' '$tmp/small.ppm'"
 expect 0 "--stats prints rays by kind" -- "$rr" "$tmp/ball.pov" -o "$tmp/s.png" -W 16 -H 12 --stats --block 2 --depth 2 --gamma 1.0
 must "--stats names shadow rays" grep -q "shadow" "$tmp/err"
+expect 0 "a PFM with --gamma" -- "$rr" "$tmp/ball.pov" -o "$tmp/g.pfm" -W 16 -H 12 --gamma 2.2
+must "--gamma says it leaves a PFM linear" grep -q "PFM is always linear" "$tmp/err"
+expect 0 "the same PFM without --gamma" -- "$rr" "$tmp/ball.pov" -o "$tmp/l.pfm" -W 16 -H 12
+must "--gamma does not change a PFM" cmp -s "$tmp/g.pfm" "$tmp/l.pfm"
+expect 0 "an image taller than a band, in blocks" -- "$rr" "$tmp/ball.pov" -o "$tmp/b1.ppm" -W 24 -H 150 --block 3
+expect 0 "the same with two threads" -- "$rr" "$tmp/ball.pov" -o "$tmp/b2.ppm" -W 24 -H 150 --block 3 --threads 2
+must "bands and threads do not change the image" cmp -s "$tmp/b1.ppm" "$tmp/b2.ppm"
 expect 0 "--help" -- "$rr" --help
 must "--help prints usage" grep -q "usage: rt-render" "$tmp/out"
 expect 1 "a syntax error is a scene error" -- "$rr" "$tmp/broken.pov" -o "$tmp/x.png"
