@@ -87,10 +87,11 @@ static int packet_is_tight(const packet *p)
 {
     int a;
     for (a = 0; a < 3; a++) {
-        double spread = p->o_near[a] - p->o_far[a];
+        /* o_near and o_far are the two ends of the start points' interval;
+         * the reciprocals all have one sign, the largest magnitude at an end */
+        double width = fabs(p->o_near[a] - p->o_far[a]);
         double inv = p->inv_lo[a] > 0 ? p->inv_hi[a] : -p->inv_lo[a];
-        /* o_near − o_far is o_hi − o_lo times the sign of inv */
-        if (spread * (p->inv_lo[a] > 0 ? 1 : -1) * inv > RT_PACKET_SPREAD_MAX)
+        if (width * inv > RT_PACKET_SPREAD_MAX)
             return 0;
     }
     return 1;
