@@ -4,9 +4,9 @@
 #include "shapes/sphere.h"
 #include "shapes/direction_scale.h"
 
-/* The rare cases (degenerate or out-of-range direction, origin near the
- * surface, overflow, the exact centre-tangent point) go to one out-of-line
- * routine: kept out of the common path, they cost it no register spills. */
+/* The rare cases (degenerate or out-of-range direction, overflow, the exact
+ * centre-tangent point) go to one out-of-line routine: kept out of the
+ * common path, they cost it no register spills. */
 #if defined(__GNUC__)
 #  define RT_SPHERE_COLD __attribute__((noinline, cold))
 #else
@@ -15,7 +15,7 @@
 
 /* Below this, |S|² − 1 has cancelled at least one bit (S within a factor
  * √(3/2) of the surface: secondary rays, a close camera); it is then
- * recomputed exactly (norm2_minus_one_accurate). */
+ * recomputed accurately (norm2_minus_one_accurate). */
 #define RT_SPHERE_NEAR_SURFACE 0.5
 
 /* Within this band around tangency, 1 − l·l would be dominated by the rounding
@@ -36,21 +36,37 @@
  * surely misses, decided before any division or square root. */
 #define RT_SPHERE_SURE_MISS_EPS 16
 
+/* Within this band around tangency (|disc| < band · a) the common path uses
+ * the l-form 1 − l·l instead of a − |S × c|², which there carries the
+ * roundings of |c|² and of the products in S × c (at the scale |S| |c|)
+ * amplified by up to 1/band.  Outside it the root error from them is within
+ * ~√band⁻¹ = 4× a few units of ε: measured on the oracle, 1/16 and 1/64 give
+ * the l-form's max ulps on every family, 1/256 not (scale 4.1, far 4.2). */
+#define RT_SPHERE_CROSS_BAND 0.0625
+
 /* S·S − 1 to a few ulps of the result even when S lies near the sphere and
- * the difference cancels: the products are split exactly with fma and the
- * sum is compensated (Ogita–Rump–Oishi Dot2).  Used only in that case. */
+ * the difference cancels.  Each component is split (Veltkamp) into a 26-bit
+ * hi, whose square is exact and summed with TwoSum, and a low part whose
+ * contribution (hi + x)·lo = x² − hi² is ~2^-26 of x², so its roundings are
+ * ~2^-79 of the result's scale.  No fma: on baseline x86-64 that is a libm
+ * call, which would make the common path spill.  Valid for |S|² < 2 (the
+ * only use: |S|² − 1 within RT_SPHERE_NEAR_SURFACE of 0). */
 static double norm2_minus_one_accurate(rt_vec3 S)
 {
-    double p[3] = {S.x * S.x, S.y * S.y, S.z * S.z};
-    double e = fma(S.x, S.x, -p[0]) + fma(S.y, S.y, -p[1]) + fma(S.z, S.z, -p[2]);
-    double s = -1.0;
+    const double x[3] = {S.x, S.y, S.z};
+    double low = 0, e = 0, s = -1.0;
     int i;
-    for (i = 0; i < 3; i++) {       /* TwoSum(s, p[i]) */
-        double t = s + p[i], z = t - s;
-        e += (s - (t - z)) + (p[i] - z);
-        s = t;
+    for (i = 0; i < 3; i++) {
+        double t = 134217729.0 * x[i];          /* Veltkamp split: x = hi + lo */
+        double hi = t - (t - x[i]);
+        double lo = x[i] - hi;
+        double p = hi * hi;                      /* exact: 26-bit hi */
+        double u = s + p, z = u - s;             /* TwoSum(s, p) */
+        e += (s - (u - z)) + (p - z);
+        s = u;
+        low += (hi + x[i]) * lo;                 /* x² − hi², to 2^-50 of it */
     }
-    return s + e;
+    return s + (e + low);
 }
 
 /* 1 − |l|² for the perpendicular offset l (ll = l·l): near tangency the
@@ -74,7 +90,8 @@ static double one_minus_norm2(double ll)
  * 1 − |l|² factored near tangency (one_minus_norm2); the two roots are then
  * c/q and q/a (no cancellation).  This handles every ray whose a is a
  * normal double (sphere_roots_general scales the others to it);
- * sphere_roots_fast below is the same arithmetic for the common case.
+ * sphere_roots_fast below is the common case, with a division-free
+ * discriminant away from tangency.
  */
 static int sphere_roots_normal_a(const rt_ray *ray, double *t0_out, double *t1_out)
 {
@@ -133,36 +150,61 @@ static RT_SPHERE_COLD int sphere_roots_general(const rt_ray *ray, double *t0_out
 }
 
 /*
- * The common case of the same computation: 1 when the roots are in *t0 <=
- * *t1, 0 for a miss, −1 when sphere_roots_general must decide (a not a
- * normal double, |S|² − 1 near 0 or overflowing, disc overflowing, q = 0).
- * Written for the latency chain and the branch predictor: one division before
- * the square root (k), the |S|² − 1 check after the miss exit, the roots by
- * the sign of b (ordered without a data-dependent swap).
+ * The common case: 1 when the roots are in *t0 <= *t1, 0 for a miss, −1 when
+ * sphere_roots_general must decide (a not a normal double, |S|² − 1 or
+ * |S × c|² overflowing, q = 0).
+ *
+ * The discriminant a(1 − |l|²) = a − |S × c|² (|S × c| = |l| |c|) needs no
+ * division, so it is ready ~25 cycles before the l-form's (division for k,
+ * then l, then l·l); the textbook's b² − ac would cancel.  Near tangency it
+ * carries the roundings of both |c|² and |S × c|², amplified by a/disc, and
+ * the products in S × c round at the scale of |S| |c|: within
+ * RT_SPHERE_CROSS_BAND of tangency the l-form takes over.  When a component
+ * of c is exactly 0, l can be exact (an axis-aligned grazing ray) and only
+ * the factored l-form keeps that (one_minus_norm2), so those rays take it
+ * (with the sure-miss exit before its division).  b and |S|² − 1 are formed
+ * after the miss exit: fewer live registers before it (measured: ~0.7 ns
+ * per call).  The roots are taken by the sign of b, without a swap.
  */
 static int sphere_roots_fast(const rt_ray *ray, double *t0_out, double *t1_out)
 {
     const rt_vec3 S = ray->start, c = ray->dir;
-    double a = rt_vec3_dot(c, c);
-    double b = -rt_vec3_dot(S, c);
-    double cc = rt_vec3_dot(S, S) - 1.0;
-    double k, disc, fb, q, u, v, lo, hi;
-    rt_vec3 l;
+    double a, b, cc, disc, fb, q, u, v, lo, hi;
     int neg;
 
+    a = rt_vec3_dot(c, c);
     if (!(a >= RT_DIR_NORM2_MIN && a <= RT_DIR_NORM2_MAX))
-        return -1;                     /* far from unit length: rescaled */
-    /* the sure misses exit as early as the textbook's (overflow gives NaN or
-     * an infinite bound: no exit) */
-    if (b * b - a * cc < -(RT_SPHERE_SURE_MISS_EPS * DBL_EPSILON) * (a * (cc + 2.0)))
-        return 0;
-    k = b / a;
-    l = rt_vec3_add_scaled(S, c, k);
-    disc = one_minus_norm2(rt_vec3_dot(l, l)) * a;
-    if (!(disc >= 0))
-        return 0;                      /* a miss (or NaN input) */
-    if (!(fabs(cc) >= RT_SPHERE_NEAR_SURFACE && cc <= DBL_MAX && disc <= DBL_MAX))
         return -1;
+    if (c.x != 0 && c.y != 0 && c.z != 0) {
+        rt_vec3 w = rt_vec3_cross(S, c);
+        disc = a - rt_vec3_dot(w, w);
+        if (fabs(disc) < RT_SPHERE_CROSS_BAND * a) {
+            /* no component of l is exact here: 1 − l·l as it is */
+            double k = -rt_vec3_dot(S, c) / a;
+            rt_vec3 l = rt_vec3_add_scaled(S, c, k);
+            disc = (1.0 - rt_vec3_dot(l, l)) * a;
+        }
+        if (!(disc >= 0))              /* a miss (or NaN), or |S × c|² overflowed */
+            return disc == -HUGE_VAL ? -1 : 0;
+        b = -rt_vec3_dot(S, c);
+        cc = rt_vec3_dot(S, S) - 1.0;
+    } else {
+        rt_vec3 l;
+        b = -rt_vec3_dot(S, c);
+        cc = rt_vec3_dot(S, S) - 1.0;
+        /* the sure misses exit before the division (overflow gives NaN or
+         * an infinite bound: no exit) */
+        if (b * b - a * cc < -(RT_SPHERE_SURE_MISS_EPS * DBL_EPSILON) * (a * (cc + 2.0)))
+            return 0;
+        l = rt_vec3_add_scaled(S, c, b / a);   /* b/a: time of closest approach */
+        disc = one_minus_norm2(rt_vec3_dot(l, l)) * a;
+        if (!(disc >= 0))
+            return 0;                  /* a miss (or NaN input) */
+    }
+    if (!(cc <= DBL_MAX))
+        return -1;                     /* |S|² overflows */
+    if (fabs(cc) < RT_SPHERE_NEAR_SURFACE)
+        cc = norm2_minus_one_accurate(S);
     /* |b| and its sign before the square root: nothing bitwise on b after it */
     fb = fabs(b);
     neg = b < 0;
@@ -194,27 +236,38 @@ int rt__sphere_roots(const rt_ray *ray, double *t0_out, double *t1_out)
     return st;
 }
 
+/* One hit record: the point in registers, stored as point and normal (gcc
+ * pairs the stores; the old loop stored t, reloaded it and copied point.z
+ * through memory: ~0.3 ns per call more). */
+static void sphere_put_hit(rt_hitinfo *h, rt_vec3 S, rt_vec3 c, double t, int entering)
+{
+    double x = S.x + c.x * t, y = S.y + c.y * t, z = S.z + c.z * t;
+    h->t = t;
+    h->is_entering = entering;
+    h->surface = 0;
+    h->object = NULL;
+    h->point.x = x;
+    h->point.y = y;
+    h->point.z = z;
+    h->normal.x = x;
+    h->normal.y = y;
+    h->normal.z = z;
+}
+
 static int sphere_hits(const rt_ray *ray, double t0, double t1,
                        rt_hitinfo hits[RT_SPHERE_MAX_HITS])
 {
-    int n = 0;
-    if (t0 > 0) {
-        hits[n].t = t0;
-        hits[n].is_entering = 1;
-        n++;
+    const rt_vec3 S = ray->start, c = ray->dir;
+    if (t0 > 0) {                      /* then t1 >= t0 > 0 too */
+        sphere_put_hit(&hits[0], S, c, t0, 1);
+        sphere_put_hit(&hits[1], S, c, t1, 0);
+        return 2;
     }
     if (t1 > 0) {
-        hits[n].t = t1;
-        hits[n].is_entering = 0;
-        n++;
+        sphere_put_hit(&hits[0], S, c, t1, 0);
+        return 1;
     }
-    for (int i = 0; i < n; i++) {
-        hits[i].surface = 0;
-        hits[i].object = NULL;
-        hits[i].point = rt_ray_at(ray, hits[i].t);
-        hits[i].normal = hits[i].point;
-    }
-    return n;
+    return 0;
 }
 
 static RT_SPHERE_COLD int sphere_hit_general(const rt_ray *ray, rt_hitinfo hits[RT_SPHERE_MAX_HITS])
@@ -230,7 +283,7 @@ int rt_sphere_hit(const rt_ray *ray, rt_hitinfo hits[RT_SPHERE_MAX_HITS])
     double t0, t1;
     int st = sphere_roots_fast(ray, &t0, &t1);
     if (st < 0)
-        return sphere_hit_general(ray, hits);   /* a tail call: nothing live */
+        return sphere_hit_general(ray, hits);
     if (st == 0)
         return 0;
     return sphere_hits(ray, t0, t1, hits);
