@@ -178,6 +178,86 @@ static void sphere_sure_miss_test_keeps_hairline_hits(void **state)
     assert_int_equal(rt_sphere_hit(&r, h), 0);
 }
 
+/* The common path takes a − |S × c|² away from tangency and the l-form
+ * within RT_SPHERE_CROSS_BAND (1/16) of it; a direction with a zero
+ * component takes the factored l-form.  Random-looking rays (no component
+ * of c zero unless stated) against their exact roots, computed from the
+ * exact double inputs with rational arithmetic and a 120-digit square root,
+ * rounded to the nearest double. */
+static void sphere_common_path_matches_exact_roots(void **state)
+{
+    rt_hitinfo h[2];
+    rt_ray r;
+    (void)state;
+    /* 1 − |l|² = 0.51: the division-free discriminant */
+    r = ray(0x1.7da89b47fc1d4p+1, -0x1.1e9b11fe86feap-2, 0x1.7197791f4183cp-1,
+            -0x1.26c1b93e3bb90p+0, 0x1.8e04b4c87497dp-3, -0x1.24916c51cee83p-1);
+    assert_int_equal(rt_sphere_hit(&r, h), 2);
+    assert_ulps(h[0].t, 0x1.c2235597beb24p+0, 2);
+    assert_ulps(h[1].t, 0x1.6db34182e5933p+1, 2);
+    assert_true(h[0].is_entering && !h[1].is_entering);
+    assert_vec_near(h[0].point, h[0].normal.x, h[0].normal.y, h[0].normal.z, 0);
+    assert_near(rt_vec3_length(h[0].point), 1.0, 1e-15);
+    /* 1 − |l|² = 0.0298: inside the band, the l-form */
+    r = ray(0x1.2f1bf723de000p+0, -0x1.1c7ba4ee2d324p+1, -0x1.e7a8ac097e0dbp+0,
+            -0x1.ab915ed852eb9p-1, 0x1.964861b78ce80p-1, 0x1.34740a0f1705cp-1);
+    assert_int_equal(rt_sphere_hit(&r, h), 2);
+    assert_ulps(h[0].t, 0x1.166507c2cb331p+1, 2);
+    assert_ulps(h[1].t, 0x1.385fe48bf9b95p+1, 2);
+    /* the same band from |S| ~ 1e6 (the cross products would round at
+     * the scale |S| |c| there) */
+    r = ray(-0x1.1e3da8051f73ep+19, -0x1.1916c9a0a8833p+19, 0x1.16574d24a32b9p+19,
+            0x1.a433f7e1593d4p-2, 0x1.9ca41ae1ff8a3p-2, -0x1.989b321be49f2p-2);
+    assert_int_equal(rt_sphere_hit(&r, h), 2);
+    assert_ulps(h[0].t, 0x1.5cc5b2e9bd3aep+20, 2);
+    assert_ulps(h[1].t, 0x1.5cc5bacd1e32fp+20, 2);
+    /* c.z = 0, 1 − |l|² = 0.0199: the factored l-form with its division */
+    r = ray(0x1.2a7a3a0c46d9bp+1, -0x1.56b05f0970baap+0, 0x1.99a49f4f94a39p-6,
+            -0x1.5ef0b1ebb5172p-1, 0x1.b87e88c0e9ec7p-1, 0);
+    assert_int_equal(rt_sphere_hit(&r, h), 2);
+    assert_ulps(h[0].t, 0x1.127e75785624ap+1, 2);
+    assert_ulps(h[1].t, 0x1.3352fee4c1213p+1, 2);
+}
+
+/* Two rays of the oracle (tests/data/oracle/sphere.txt: far k=7, scale
+ * k=-7) within the band, where a − |S × c|² alone gives 4.2 and 4.1 ulps;
+ * the l-form gives 1.2 and 2.1.  Expected: the exact roots' nearest
+ * doubles. */
+static void sphere_band_keeps_the_l_form_accuracy(void **state)
+{
+    rt_hitinfo h[2];
+    rt_ray r = ray(-0x1.a055a23ae765bp+21, -0x1.a5c929e41f304p+24, -0x1.030a61fcb6a3ap+22,
+                   0x1.d9a17b3e2744bp-3, 0x1.dfd50e2865cf5p+0, 0x1.26b098bc16faep-2);
+    (void)state;
+    assert_int_equal(rt_sphere_hit(&r, h), 2);
+    assert_ulps(h[0].t, 0x1.c20fe8660ad29p+23, 3);
+    assert_ulps(h[1].t, 0x1.c20fe87020867p+23, 3);
+    r = ray(0x1.3a468c3832117p+0, 0x1.bdbd58d27179ap-3, 0x1.0b47d3b86fe0fp+1,
+            -0x1.fdcd74cb7ea7dp-24, -0x1.8c8f109e1c508p-26, -0x1.6b6deb2eedd42p-24);
+    assert_int_equal(rt_sphere_hit(&r, h), 2);
+    assert_ulps(h[0].t, 0x1.b90ccaca9d266p+23, 3);
+    assert_ulps(h[1].t, 0x1.dc727f9277c54p+23, 3);
+}
+
+/* An origin 2^-30 outside the surface on the common path: |S|² − 1 =
+ * 2^-29 + 2^-60 only when recomputed (the rounded |S|² drops the 2^-60),
+ * and the near root is proportional to it. */
+static void sphere_near_surface_origin_on_common_path(void **state)
+{
+    rt_hitinfo h[2];
+    rt_ray r = ray(1 + 0x1p-30, 0, 0, -1, 0.5, 0.25);
+    (void)state;
+    assert_int_equal(rt_sphere_hit(&r, h), 2);
+    assert_ulps(h[0].t, 0x1.00000000a0000p-30, 1);
+    assert_ulps(h[1].t, 0x1.8618618830c31p+0, 1);
+    assert_true(h[0].is_entering && !h[1].is_entering);
+    /* on the surface, leaving inward: the exit only */
+    r = ray(1, 0, 0, -1, 0.5, 0.25);
+    assert_int_equal(rt_sphere_hit(&r, h), 1);
+    assert_ulps(h[0].t, 0x1.8618618618618p+0, 1);   /* 32/21 */
+    assert_false(h[0].is_entering);
+}
+
 static void sphere_degenerate_rays_give_no_hits(void **state)
 {
     rt_hitinfo h[2];
@@ -240,6 +320,9 @@ int main(void)
         cmocka_unit_test(sphere_sure_miss_test_keeps_hairline_hits),
         cmocka_unit_test(sphere_tiny_and_huge_directions_still_hit),
         cmocka_unit_test(sphere_random_hits_lie_on_the_surface),
+        cmocka_unit_test(sphere_common_path_matches_exact_roots),
+        cmocka_unit_test(sphere_band_keeps_the_l_form_accuracy),
+        cmocka_unit_test(sphere_near_surface_origin_on_common_path),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -5,12 +5,18 @@
 #include "shapes/direction_scale.h"
 
 /* The rare cases (degenerate or out-of-range direction, overflow, the exact
- * centre-tangent point) go to one out-of-line routine: kept out of the
- * common path, they cost it no register spills. */
+ * centre-tangent point) go to one out-of-line routine, and directions with a
+ * zero component to another: kept out of the common path, they cost it no
+ * register spills.  The common path itself is inlined into both callers
+ * (gcc stops doing so by itself once it has two). */
 #if defined(__GNUC__)
 #  define RT_SPHERE_COLD __attribute__((noinline, cold))
+#  define RT_SPHERE_NOINLINE __attribute__((noinline))
+#  define RT_SPHERE_INLINE __attribute__((always_inline)) inline
 #else
 #  define RT_SPHERE_COLD
+#  define RT_SPHERE_NOINLINE
+#  define RT_SPHERE_INLINE inline
 #endif
 
 /* Below this, |S|² − 1 has cancelled at least one bit (S within a factor
@@ -150,57 +156,44 @@ static RT_SPHERE_COLD int sphere_roots_general(const rt_ray *ray, double *t0_out
 }
 
 /*
- * The common case: 1 when the roots are in *t0 <= *t1, 0 for a miss, −1 when
+ * The common case: 1 when the roots are in *t0 <= *t1, 0 for a miss, −2 for
+ * a direction with a zero component (sphere_roots_axis), −1 when
  * sphere_roots_general must decide (a not a normal double, |S|² − 1 or
  * |S × c|² overflowing, q = 0).
  *
  * The discriminant a(1 − |l|²) = a − |S × c|² (|S × c| = |l| |c|) needs no
  * division, so it is ready ~25 cycles before the l-form's (division for k,
- * then l, then l·l); the textbook's b² − ac would cancel.  Near tangency it
- * carries the roundings of both |c|² and |S × c|², amplified by a/disc, and
- * the products in S × c round at the scale of |S| |c|: within
- * RT_SPHERE_CROSS_BAND of tangency the l-form takes over.  When a component
- * of c is exactly 0, l can be exact (an axis-aligned grazing ray) and only
- * the factored l-form keeps that (one_minus_norm2), so those rays take it
- * (with the sure-miss exit before its division).  b and |S|² − 1 are formed
- * after the miss exit: fewer live registers before it (measured: ~0.7 ns
- * per call).  The roots are taken by the sign of b, without a swap.
+ * then l, then l·l), and the textbook's b² − ac would cancel.  Near tangency
+ * it carries the roundings of both |c|² and of the products in S × c (at
+ * the scale |S| |c|), amplified by a/disc: within RT_SPHERE_CROSS_BAND of
+ * tangency the l-form takes over.  No component of c is 0 here, so no
+ * component of l is exact and 1 − l·l needs no factoring.  b and |S|² − 1
+ * are formed after the miss exit: fewer live registers before it (measured
+ * ~0.7 ns per call).  The roots are taken by the sign of b, without a swap.
  */
-static int sphere_roots_fast(const rt_ray *ray, double *t0_out, double *t1_out)
+static RT_SPHERE_INLINE int sphere_roots_fast(const rt_ray *ray, double *t0_out, double *t1_out)
 {
     const rt_vec3 S = ray->start, c = ray->dir;
     double a, b, cc, disc, fb, q, u, v, lo, hi;
+    rt_vec3 w;
     int neg;
 
     a = rt_vec3_dot(c, c);
     if (!(a >= RT_DIR_NORM2_MIN && a <= RT_DIR_NORM2_MAX))
         return -1;
-    if (c.x != 0 && c.y != 0 && c.z != 0) {
-        rt_vec3 w = rt_vec3_cross(S, c);
-        disc = a - rt_vec3_dot(w, w);
-        if (fabs(disc) < RT_SPHERE_CROSS_BAND * a) {
-            /* no component of l is exact here: 1 − l·l as it is */
-            double k = -rt_vec3_dot(S, c) / a;
-            rt_vec3 l = rt_vec3_add_scaled(S, c, k);
-            disc = (1.0 - rt_vec3_dot(l, l)) * a;
-        }
-        if (!(disc >= 0))              /* a miss (or NaN), or |S × c|² overflowed */
-            return disc == -HUGE_VAL ? -1 : 0;
-        b = -rt_vec3_dot(S, c);
-        cc = rt_vec3_dot(S, S) - 1.0;
-    } else {
-        rt_vec3 l;
-        b = -rt_vec3_dot(S, c);
-        cc = rt_vec3_dot(S, S) - 1.0;
-        /* the sure misses exit before the division (overflow gives NaN or
-         * an infinite bound: no exit) */
-        if (b * b - a * cc < -(RT_SPHERE_SURE_MISS_EPS * DBL_EPSILON) * (a * (cc + 2.0)))
-            return 0;
-        l = rt_vec3_add_scaled(S, c, b / a);   /* b/a: time of closest approach */
-        disc = one_minus_norm2(rt_vec3_dot(l, l)) * a;
-        if (!(disc >= 0))
-            return 0;                  /* a miss (or NaN input) */
+    if (c.x == 0 || c.y == 0 || c.z == 0)
+        return -2;                     /* l can be exact: sphere_roots_axis */
+    w = rt_vec3_cross(S, c);
+    disc = a - rt_vec3_dot(w, w);
+    if (fabs(disc) < RT_SPHERE_CROSS_BAND * a) {
+        double k = -rt_vec3_dot(S, c) / a;   /* time of closest approach */
+        rt_vec3 l = rt_vec3_add_scaled(S, c, k);
+        disc = (1.0 - rt_vec3_dot(l, l)) * a;
     }
+    if (!(disc >= 0))                  /* a miss (or NaN), or |S × c|² overflowed */
+        return disc == -HUGE_VAL ? -1 : 0;
+    b = -rt_vec3_dot(S, c);
+    cc = rt_vec3_dot(S, S) - 1.0;
     if (!(cc <= DBL_MAX))
         return -1;                     /* |S|² overflows */
     if (fabs(cc) < RT_SPHERE_NEAR_SURFACE)
@@ -228,9 +221,70 @@ static int sphere_roots_fast(const rt_ray *ray, double *t0_out, double *t1_out)
     return 1;
 }
 
+/* A direction with a zero component: that component of l is S's, exactly,
+ * so l can be exact (an axis-aligned grazing ray), and only the factored
+ * 1 − |l|² keeps it so (one_minus_norm2).  Along an axis (two zero
+ * components) l is S with the third component 0, exactly: no division.
+ * The sure misses exit first, on the textbook discriminant.  1, 0 or −1 as
+ * sphere_roots_fast. */
+static int sphere_roots_axis(const rt_ray *ray, double *t0_out, double *t1_out)
+{
+    const rt_vec3 S = ray->start, c = ray->dir;
+    double a = rt_vec3_dot(c, c);
+    double b = -rt_vec3_dot(S, c);
+    double cc = rt_vec3_dot(S, S) - 1.0;
+    double disc, fb, q, u, v, lo, hi;
+    rt_vec3 l;
+    int neg;
+
+    if (!(a >= RT_DIR_NORM2_MIN && a <= RT_DIR_NORM2_MAX))
+        return -1;
+    /* the sure misses exit before the square roots (overflow gives NaN or
+     * an infinite bound: no exit) */
+    if (b * b - a * cc < -(RT_SPHERE_SURE_MISS_EPS * DBL_EPSILON) * (a * (cc + 2.0)))
+        return 0;
+    if (c.x == 0 && c.y == 0)
+        l = rt_vec3_make(S.x, S.y, 0.0);
+    else if (c.x == 0 && c.z == 0)
+        l = rt_vec3_make(S.x, 0.0, S.z);
+    else if (c.y == 0 && c.z == 0)
+        l = rt_vec3_make(0.0, S.y, S.z);
+    else
+        l = rt_vec3_add_scaled(S, c, b / a);   /* b/a: time of closest approach */
+    disc = one_minus_norm2(rt_vec3_dot(l, l)) * a;
+    if (!(disc >= 0))
+        return 0;                      /* a miss (or NaN input) */
+    if (!(cc <= DBL_MAX))
+        return -1;                     /* |S|² overflows */
+    if (fabs(cc) < RT_SPHERE_NEAR_SURFACE)
+        cc = norm2_minus_one_accurate(S);
+    fb = fabs(b);                      /* as in sphere_roots_fast */
+    neg = b < 0;
+    q = fb + sqrt(disc);
+    if (q == 0)
+        return -1;
+    u = cc / q;
+    v = q / a;
+    if (neg) {
+        lo = -v;
+        hi = -u;
+    } else {
+        lo = u;
+        hi = v;
+    }
+    if (lo > hi) {
+        double tmp = lo; lo = hi; hi = tmp;
+    }
+    *t0_out = lo;
+    *t1_out = hi;
+    return 1;
+}
+
 int rt__sphere_roots(const rt_ray *ray, double *t0_out, double *t1_out)
 {
     int st = sphere_roots_fast(ray, t0_out, t1_out);
+    if (st == -2)
+        st = sphere_roots_axis(ray, t0_out, t1_out);
     if (st < 0)
         return sphere_roots_general(ray, t0_out, t1_out);
     return st;
@@ -278,10 +332,24 @@ static RT_SPHERE_COLD int sphere_hit_general(const rt_ray *ray, rt_hitinfo hits[
     return sphere_hits(ray, t0, t1, hits);
 }
 
+/* Out of line: the common path then has only its own registers to keep. */
+static RT_SPHERE_NOINLINE int sphere_hit_axis(const rt_ray *ray, rt_hitinfo hits[RT_SPHERE_MAX_HITS])
+{
+    double t0, t1;
+    int st = sphere_roots_axis(ray, &t0, &t1);
+    if (st < 0)
+        return sphere_hit_general(ray, hits);
+    if (st == 0)
+        return 0;
+    return sphere_hits(ray, t0, t1, hits);
+}
+
 int rt_sphere_hit(const rt_ray *ray, rt_hitinfo hits[RT_SPHERE_MAX_HITS])
 {
     double t0, t1;
     int st = sphere_roots_fast(ray, &t0, &t1);
+    if (st == -2)
+        return sphere_hit_axis(ray, hits);         /* tail calls: nothing live */
     if (st < 0)
         return sphere_hit_general(ray, hits);
     if (st == 0)
