@@ -219,6 +219,33 @@ static void sphere_common_path_matches_exact_roots(void **state)
     assert_ulps(h[1].t, 0x1.3352fee4c1213p+1, 2);
 }
 
+/* Directions along an axis: l is S with that component 0, exactly; with one
+ * non-zero component left |l| is it (no square root), with two the factored
+ * form.  Expected: the exact roots' nearest doubles (5 ∓ √(1/2) from a
+ * 60-digit square root). */
+static void sphere_axis_directions_take_the_exact_offset(void **state)
+{
+    rt_hitinfo h[2];
+    rt_ray r = ray(0.5, 0.5, 5, 0, 0, -1);        /* |l|² = 1/2 */
+    (void)state;
+    assert_int_equal(rt_sphere_hit(&r, h), 2);
+    assert_ulps(h[0].t, 0x1.12bec33301886p+2, 1);
+    assert_ulps(h[1].t, 0x1.6d413cccfe77ap+2, 1);
+    r = ray(0, 0.5, 0.5, -2, 0, 0);               /* from inside, along x */
+    assert_int_equal(rt_sphere_hit(&r, h), 1);
+    assert_ulps(h[0].t, sqrt(0.125), 0);          /* 4t² = 1/2 */
+    assert_false(h[0].is_entering);
+    r = ray(5, 0.5, 0.5, -2, 0, 0);               /* t scaled by 1/2 */
+    assert_int_equal(rt_sphere_hit(&r, h), 2);
+    assert_ulps(h[0].t, 0x1.12bec33301886p+1, 1);
+    assert_ulps(h[1].t, 0x1.6d413cccfe77ap+1, 1);
+    r = ray(0x1.8p-1, -4, 0, 0, 0x1p-3, 0);       /* one non-zero: |l| = 3/4 */
+    assert_int_equal(rt_sphere_hit(&r, h), 2);
+    /* t = (4 ∓ √(7/16)) · 8: 32 ∓ 2√7 */
+    assert_ulps(h[0].t, 32 - 2 * sqrt(7.0), 2);
+    assert_ulps(h[1].t, 32 + 2 * sqrt(7.0), 2);
+}
+
 /* Two rays of the oracle (tests/data/oracle/sphere.txt: far k=7, scale
  * k=-7) within the band, where a − |S × c|² alone gives 4.2 and 4.1 ulps;
  * the l-form gives 1.2 and 2.1.  Expected: the exact roots' nearest
@@ -322,6 +349,7 @@ int main(void)
         cmocka_unit_test(sphere_random_hits_lie_on_the_surface),
         cmocka_unit_test(sphere_common_path_matches_exact_roots),
         cmocka_unit_test(sphere_band_keeps_the_l_form_accuracy),
+        cmocka_unit_test(sphere_axis_directions_take_the_exact_offset),
         cmocka_unit_test(sphere_near_surface_origin_on_common_path),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

@@ -224,7 +224,8 @@ static RT_SPHERE_INLINE int sphere_roots_fast(const rt_ray *ray, double *t0_out,
 /* A direction with a zero component: that component of l is S's, exactly,
  * so l can be exact (an axis-aligned grazing ray), and only the factored
  * 1 − |l|² keeps it so (one_minus_norm2).  Along an axis (two zero
- * components) l is S with the third component 0, exactly: no division.
+ * components) l is S with that axis' component 0, exactly: no division;
+ * and when l has one non-zero component, |l| is it: no square root.
  * The sure misses exit first, on the textbook discriminant.  1, 0 or −1 as
  * sphere_roots_fast. */
 static int sphere_roots_axis(const rt_ray *ray, double *t0_out, double *t1_out)
@@ -251,7 +252,13 @@ static int sphere_roots_axis(const rt_ray *ray, double *t0_out, double *t1_out)
         l = rt_vec3_make(0.0, S.y, S.z);
     else
         l = rt_vec3_add_scaled(S, c, b / a);   /* b/a: time of closest approach */
-    disc = one_minus_norm2(rt_vec3_dot(l, l)) * a;
+    if ((l.x == 0) + (l.y == 0) + (l.z == 0) >= 2) {
+        /* |l| is its one non-zero component, exactly: no square root */
+        double m = fabs(l.x + l.y + l.z);
+        disc = (1.0 - m) * (1.0 + m) * a;
+    } else {
+        disc = one_minus_norm2(rt_vec3_dot(l, l)) * a;
+    }
     if (!(disc >= 0))
         return 0;                      /* a miss (or NaN input) */
     if (!(cc <= DBL_MAX))
