@@ -28,9 +28,10 @@
  * of l·l (up to ~1.5 ulp of 1, amplified by 1/|1 − l·l|), so it is factored as
  * (1 − |l|)(1 + |l|), exact when l is (an axis-aligned grazing ray).  Outside
  * it the amplification is at most 4×, i.e. ≤ 3 ulps of 1 − l·l, and since
- * |S|² − 1 ≥ 1/2 on the common path (|b| ≥ √a·0.86 when the origin is
+ * |S|² − 1 ≥ 1/2 away from the surface (|b| ≥ √a·0.86 when the origin is
  * outside) at most ~1.5 ulps reach the roots; inside the sphere 1 − l·l ≥ 1/2
- * always.  0.5 and 0.125 gave the same max ulps on every oracle family. */
+ * always.  0.5 and 0.125 gave the same max ulps on every oracle family.
+ * Used where l can be exact: directions with a zero component. */
 #define RT_SPHERE_TANGENT_BAND 0.25
 
 /* A bound on the rounding error of the textbook discriminant b² − a(|S|² − 1),
@@ -45,9 +46,9 @@
 /* Within this band around tangency (|disc| < band · a) the common path uses
  * the l-form 1 − l·l instead of a − |S × c|², which there carries the
  * roundings of |c|² and of the products in S × c (at the scale |S| |c|)
- * amplified by up to 1/band.  Outside it the root error from them is within
- * ~√band⁻¹ = 4× a few units of ε: measured on the oracle, 1/16 and 1/64 give
- * the l-form's max ulps on every family, 1/256 not (scale 4.1, far 4.2). */
+ * amplified by up to 1/band in disc (~1/√band in the roots).  Measured on the
+ * oracle: 1/16 and 1/64 give the l-form's max ulps on every family, 1/256
+ * does not (scale 4.1, far 4.2 ulps, as with no band at all). */
 #define RT_SPHERE_CROSS_BAND 0.0625
 
 /* S·S − 1 to a few ulps of the result even when S lies near the sphere and
@@ -63,7 +64,7 @@ static double norm2_minus_one_accurate(rt_vec3 S)
     double low = 0, e = 0, s = -1.0;
     int i;
     for (i = 0; i < 3; i++) {
-        double t = 134217729.0 * x[i];          /* Veltkamp split: x = hi + lo */
+        double t = (0x1p27 + 1.0) * x[i];       /* Veltkamp split: x = hi + lo */
         double hi = t - (t - x[i]);
         double lo = x[i] - hi;
         double p = hi * hi;                      /* exact: 26-bit hi */
