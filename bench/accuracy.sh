@@ -9,13 +9,15 @@
 # bench/accuracy/*.c against it, prints the full table, and writes
 # docs/accuracy.md (the tables, the machine and the command) and
 # docs/accuracy.png (the speed-against-error plot).  Environment: CC (default
-# cc), ACC_CFLAGS (default -O2), ACC_ARGS (extra options, e.g. --quick).
+# cc), ACC_CFLAGS (default -O3, the flags of the CMake Release library the
+# robust routines come from, so every method is compiled alike), ACC_ARGS
+# (extra options, e.g. --quick).
 set -eu
 root=$(cd "$(dirname "$0")/.." && pwd)
 cd "$root"
 bdir=build/accuracy
 cc=${CC:-cc}
-cflags=${ACC_CFLAGS:--O2}
+cflags=${ACC_CFLAGS:--O3}
 
 cmake -S . -B "$bdir" -DCMAKE_BUILD_TYPE=Release -DRT_BUILD_TESTS=OFF \
     -DRT_BUILD_EXAMPLES=OFF -DRT_BUILD_BENCH=OFF -DRT_BUILD_SDL=OFF >/dev/null
