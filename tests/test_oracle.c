@@ -23,10 +23,11 @@
  *
  * KNOWN FAILURES (reported, not asserted; see known_failures[] below), as
  * measured when this suite was written — the lead engineer decides:
- *   torus/graze_axis/relerr 3.8e-8, torus/graze_rot/relerr 6.8e-9 (2.2e-11
- *   since the long-double polish of rt_torus_hit, which also brought
- *   torus/easy (was 2.3e-11), torus/inside (7.7e-12) and torus/top (7.0e-4,
- *   near-4-fold root) under the bar: removed from the list)
+ *   none.  (torus/graze_axis/relerr was 3.8e-8 and torus/graze_rot/relerr
+ *   6.8e-9, then 2.2e-11; torus/easy 2.3e-11, torus/inside 7.7e-12,
+ *   torus/top 7.0e-4 before the extended polish.  rt_torus_hit now polishes
+ *   with the torus function in double-double along the original ray — no
+ *   long double — and all torus families are within ~0.5 ulp.)
  * Set RT_ORACLE_VERBOSE=1 to print each family's worst ray (exact inputs).
  */
 #include <float.h>
@@ -45,14 +46,6 @@
  * not asserted.  metric is one of: missed false surface entering order
  * ulps relerr. */
 static const char *const known_failures[] = {
-    "torus/graze_axis/relerr",
-    "torus/graze_rot/relerr",
-#if LDBL_MANT_DIG != 64
-    /* without x87 extended precision rt_torus_hit polishes in double */
-    "torus/easy/relerr",
-    "torus/inside/relerr",
-    "torus/top/relerr",
-#endif
     NULL
 };
 

@@ -8,6 +8,7 @@
 #include <float.h>
 #include <cmocka.h>
 #include "rt/shapes.h"
+#include "math/dd.h"
 
 static const double RADII[] = {0.5, 0.1, 0.01, 0.001, 0.0001};
 #define NRADII 5
@@ -151,7 +152,7 @@ static void torus_vertical_grazing_ray_inside_hits_twice(void **state)
     /* x = 1 + b, y = 0, along z: b² + z² = r² → z = ±sqrt(r² − b²) */
     (void)state;
     for (int i = 0; i < NRADII; i++)
-        for (int e = 1; e <= 12; e++) {
+        for (int e = 1; e <= 15; e++) {
             double r = RADII[i];
             double sx = 1 + r * (1 - pow(10.0, -e));
             long double b = (long double)sx - 1;        /* exact */
@@ -160,10 +161,13 @@ static void torus_vertical_grazing_ray_inside_hits_twice(void **state)
             rt_hitinfo h[4];
             int n = rt_torus_hit(r, &ray, h);
             /* a crossing at distance δ = r 10^-e from tangency: t has
-             * condition ~ ulp / sqrt(δ / r) */
-            double tol = fmax(T_TOL, 64 * DBL_EPSILON / sqrt(pow(10.0, -e)));
-            if (z == 0)
+             * condition ~ ulp / sqrt(δ / r) in the input, but the input is
+             * exact here, and so is the reference: the bar holds at every k */
+            double tol = T_TOL;
+            if (!(z > 0)) {     /* rounding put the ray outside the tube */
+                assert_int_equal(n, 0);
                 continue;
+            }
             assert_int_equal(n, 2);
             check_hits(r, &ray, h, n);
             check_t(h[0].t, (-z + 3) / 0.5L, tol);
@@ -193,19 +197,21 @@ static void torus_vertical_grazing_ray_at_inner_wall_hits_twice(void **state)
      * cull must keep these); z = ±sqrt(r² − b²), b = x − 1 */
     (void)state;
     for (int i = 0; i < NRADII; i++)
-        for (int e = 1; e <= 12; e++) {
+        for (int e = 1; e <= 15; e++) {
             double r = RADII[i];
             double sx = 1 - r * (1 - pow(10.0, -e));
             long double b = (long double)sx - 1;        /* exact */
             long double z = sqrtl(((long double)r - b) * ((long double)r + b));
-            double tol = fmax(T_TOL, 64 * DBL_EPSILON / sqrt(pow(10.0, -e)));
+            double tol = T_TOL;         /* exact input: see the test above */
             for (int k = 0; k < NSCALES; k++) {
                 double sc = SCALES[k];
                 rt_ray ray = rt_ray_make(rt_vec3_make(sx, 0, -3), rt_vec3_make(0, 0, sc));
                 rt_hitinfo h[4];
                 int n = rt_torus_hit(r, &ray, h);
-                if (z == 0)
+                if (!(z > 0)) { /* rounding put the ray outside the tube */
+                    assert_int_equal(n, 0);
                     continue;
+                }
                 assert_int_equal(n, 2);
                 check_hits(r, &ray, h, n);
                 check_t(h[0].t, (-z + 3) / (long double)sc, tol);
@@ -310,6 +316,76 @@ static void torus_ray_dipping_below_top_circle_regressions(void **state)
     check_hits(0x1.a36e2eb1c432dp-14, &ray, h, n);
     check_t(h[0].t, 0.096009920992398825L, 1e-10);
     check_t(h[1].t, 0.09601244548391183L, 1e-10);
+}
+
+/* The worst rays of the oracle's grazing families before the double-double
+ * polish (tests/data/oracle/torus.txt), with their exact roots (rational
+ * arithmetic on the exact inputs, 50 digits): a k = 15 axis-aligned ray
+ * grazing the outside of a tube of radius 1e-3 (the roots 3e-10 apart; it
+ * was 3.8e-8 off: the bounding-sphere half-chord, cut below its rounding,
+ * had dropped them), and a k = 12 ray in the equatorial plane grazing the
+ * outer equator of a 1e-4 tube (2.2e-11 off). */
+static void torus_oracle_grazing_regressions(void **state)
+{
+    rt_hitinfo h[4];
+    rt_ray axis = rt_ray_make(rt_vec3_make(-0x1.004189374bc6ap+0, -0x0p+0, -0x1.9097b08b30982p-7),
+                              rt_vec3_make(-0x0p+0, 0x0p+0, 0x1.8f635c9868b8p+1));
+    rt_ray plane = rt_ray_make(rt_vec3_make(0x1.e0a286fd02231p+1, -0x1.7503fb8ee4cd4p+0, 0x0p+0),
+                               rt_vec3_make(-0x1.aa6e59d001679p+1, 0x1.3121b793b015p+1, 0x0p+0));
+    (void)state;
+    assert_int_equal(rt_torus_hit(0x1.0624dd2f1a9fcp-10, &axis, h), 2);
+    check_hits(0x1.0624dd2f1a9fcp-10, &axis, h, 2);
+    check_t(h[0].t, 0.0039180296456410098232887031121562880153677721304L, 2 * DBL_EPSILON);
+    check_t(h[1].t, 0.0039180299464991722614765054676633778729553398935L, 2 * DBL_EPSILON);
+    assert_int_equal(rt_torus_hit(0x1.a36e2eb1c432dp-14, &plane, h), 2);
+    check_hits(0x1.a36e2eb1c432dp-14, &plane, h, 2);
+    check_t(h[0].t, 0.95242086276355493214645269366186635360223109986172L, 2 * DBL_EPSILON);
+    check_t(h[1].t, 0.95242155328168465299708451050669443101655993281357L, 2 * DBL_EPSILON);
+}
+
+/* The error-free transforms of math/dd.h (the polish's double-double
+ * arithmetic): exact on known values, and the product's error equal to
+ * fma's (correctly rounded a·b − p) on seeded random operands of every
+ * magnitude used by the torus. */
+static void torus_dd_transforms_are_exact(void **state)
+{
+    double e, p, s;
+    unsigned long long x = 0x243F6A8885A308D3ull;
+    (void)state;
+    /* (1 + 2^-30)² = 1 + 2^-29 + 2^-60 */
+    p = rt__dd_two_prod(1 + 0x1p-30, 1 + 0x1p-30, &e);
+    assert_true(p == 1 + 0x1p-29 && e == 0x1p-60);
+    p = rt__dd_two_sqr(1 + 0x1p-30, &e);
+    assert_true(p == 1 + 0x1p-29 && e == 0x1p-60);
+    /* (2^27 + 1)(2^27 − 1) = 2^54 − 1 */
+    p = rt__dd_two_prod(0x1p27 + 1, 0x1p27 - 1, &e);
+    assert_true(p == 0x1p54 && e == -1.0);
+    s = rt__dd_two_sum(1.0, 0x1p-60, &e);
+    assert_true(s == 1.0 && e == 0x1p-60);
+    s = rt__dd_two_sum(0x1p-60, -1.0, &e);
+    assert_true(s == -1.0 && e == 0x1p-60);
+    s = rt__dd_fast_two_sum(1.0, -0x1p-54, &e);
+    assert_true(s == 1.0 && e == -0x1p-54);
+    for (int i = 0; i < 100000; i++) {
+        double a, b, m;
+        x = x * 6364136223846793005ull + 1442695040888963407ull;
+        a = ldexp((double)(x >> 11) / 9007199254740992.0 - 0.5, (int)(x % 61) - 30);
+        x = x * 6364136223846793005ull + 1442695040888963407ull;
+        b = ldexp((double)(x >> 11) / 9007199254740992.0 - 0.5, (int)(x % 61) - 30);
+        p = rt__dd_two_prod(a, b, &e);
+        assert_true(p == a * b && e == fma(a, b, -p));
+        p = rt__dd_two_sqr(a, &e);
+        assert_true(p == a * a && e == fma(a, a, -p));
+        /* s + e = a + b exactly: the same pair in either order, and e is
+         * what fma-free exact arithmetic gives when |a| >= |b| */
+        s = rt__dd_two_sum(a, b, &e);
+        m = rt__dd_two_sum(b, a, &p);
+        assert_true(s == a + b && m == s && p == e);
+        if (fabs(a) >= fabs(b)) {
+            m = rt__dd_fast_two_sum(a, b, &p);
+            assert_true(m == s && p == e);
+        }
+    }
 }
 
 static void torus_bad_input_gives_no_hits(void **state)
@@ -447,6 +523,8 @@ int main(void)
         cmocka_unit_test(torus_ray_tangent_to_top_circle_touches_or_misses),
         cmocka_unit_test(torus_ray_dipping_below_top_circle_hits_twice),
         cmocka_unit_test(torus_ray_dipping_below_top_circle_regressions),
+        cmocka_unit_test(torus_oracle_grazing_regressions),
+        cmocka_unit_test(torus_dd_transforms_are_exact),
         cmocka_unit_test(torus_bad_input_gives_no_hits),
         cmocka_unit_test(torus_random_rays_satisfy_the_equation_and_match_sampling),
         cmocka_unit_test(torus_random_rays_starting_inside_alternate),

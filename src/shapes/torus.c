@@ -27,16 +27,18 @@
  *     local quadratic or pure-quartic model at a bracket end; the brackets
  *     iterated in lock-step so that their chains overlap), or, when a bracket
  *     end is in F's noise, by Newton on G from G's own quadratic model; then
- *     polish it by one Newton step on G along the *original* ray S + c t
- *     (G's zero is accurate in position to ~ulp for every r; F's only to
- *     ~ulp / r), G evaluated in long double, a second step when the first
- *     was not yet small (near-tangent roots).
+ *     polish it by Newton along the *original* ray S + c t on the torus
+ *     function evaluated in double-double (error-free transforms, to ~ε²
+ *     absolute: its zero is accurate to ~ulp of t for every r, where the
+ *     quartic in u gives only ~ulp / r), with a step to the root of the
+ *     local quadratic model where a near-double root makes Newton unsafe.
  *
  * Only sign changes are reported, so the hits alternate entering/exiting by
  * construction, starting from whether S is inside the tube.
  */
 #include <float.h>
 #include "rt/shapes.h"
+#include "math/dd.h"
 
 /* ---- tolerances: the only ones in this file --------------------------------
  * In the shifted unit-speed parameter u every candidate point lies in the
@@ -69,27 +71,21 @@
 /* Backstop on the iterations.  Every other step at worst bisects: 2 × 54
  * bisections shrink a bracket of length <= 4 below TORUS_STEP_TOL. */
 #define TORUS_MAX_ITER 110
-/* The Newton polish on G (step 5) is repeated while its step exceeds this,
- * relative to t: after a smaller step the next one (quadratic convergence)
- * would be far below an ulp of t.  Measured: 1e-8 leaves some
- * ill-conditioned roots (top, scale) a few ulps off. */
-#define TORUS_POLISH_TOL 1e-10
-/* At most this many polish steps: a second one only follows a start that
- * was not yet that close (near-tangent roots); more change nothing on the
- * oracle data. */
-#define TORUS_POLISH_ITER 2
-
-/* The extended type of the polish: x87 extended (11 more bits, at hardware
- * speed) where long double is that; else double (binary128 long double is
- * software-emulated, far too slow here; a long double equal to double
- * gains nothing). */
-#if LDBL_MANT_DIG == 64
-typedef long double torus_ext;
-#define TORUS_SQRT_EXT sqrtl
-#else
-typedef double torus_ext;
-#define TORUS_SQRT_EXT sqrt
-#endif
+/* The Newton polish along the original ray (step 5) stops once Newton's
+ * predicted next correction |F''/(2F')| h² is below this, relative to t:
+ * then the returned iterate is within ~an ulp of the root (F is evaluated
+ * to ~ε² absolute, far below what moves t by an ulp). */
+#define TORUS_POLISH_TOL (0.125 * DBL_EPSILON)
+/* Newton's step h = −F/F' is trusted while its second-order term is small,
+ * |F'' h| <= TORUS_NEWTON_QUAD |F'| (the quadratic model then moves the
+ * step by at most ~1/4 of itself); beyond it (near-double roots, a start
+ * between the two roots of a grazing pair) the polish steps to the root of
+ * the local quadratic model instead. */
+#define TORUS_NEWTON_QUAD 0.5
+/* At most this many polish steps: one on the common path (the start from
+ * the quartic in u is already within ~ulp / r); a near-double root takes a
+ * model step and one or two Newton steps. */
+#define TORUS_POLISH_ITER 4
 
 /* The depressed quartic in u and what is needed to evaluate G on the same
  * line P0 + d u. */
@@ -417,41 +413,116 @@ static void roots_refine(const torus_line *L, int nj, const int ia[],
     }
 }
 
-/* Newton on G along the original ray S + c t from t, each step kept only if
- * it stays inside the bracket [ta, tb]: ~1 ulp of position for every r (the
- * expanded quartic only gives ~ulp / r) and full relative accuracy of small
- * t.  G itself is evaluated in torus_ext (x87: 11 more bits): in double
- * its own rounding along the ray (~r·ulp at a point ~ulp off) moves a
- * root by up to ~ulp / cos(angle of incidence), many ulps on grazing and
- * small-t roots; the step size G'/ρ (no cancellation) stays in double.
- * *nrm: the outward normal ρ ∇G/2 = ((ρ − 1) x, (ρ − 1) y, ρ z) at the
- * point before the (sub-ulp-of-r) steps. */
-static double polish_t(double t, double ta, double tb, rt_vec3 S, rt_vec3 c,
-                       double r, rt_vec3 *nrm)
+/* The torus function along the original ray, in double-double:
+ *     F(t) = v² + 4 (z² − r²),   v = |X|² − (1 + r²),   X = S + c t,
+ * which is (|X|² + 1 − r²)² − 4 (x² + y²) rearranged so that every term is
+ * O(r²) near the tube (v ≈ 2 (ρ − 1) there); F = G·H, H ≈ 4, so F has G's
+ * sign and roots.  X, |X|² and the products are formed with error-free
+ * transforms (math/dd.h), so the result's absolute error is ~ε² (about
+ * 1e-31 near the tube, plus ε²|S| for far origins): the tiny difference
+ * r² − (distance to the core circle)² that decides a grazing root survives,
+ * where a double (or x87) evaluation loses it to cancellation.  Also
+ * returns, in double, x, y, z at t (the leading parts), X·c and v (for the
+ * derivatives; accurate to ε and ε² absolute). */
+typedef struct torus_dd {
+    double r2h, r2l;             /* r² = r2h + r2l exactly               */
+    double oh, ol;               /* 1 + r² to ~ε²                         */
+} torus_dd;
+
+static double torus_f_dd(double t, rt_vec3 S, rt_vec3 c, const torus_dd *K,
+                         rt_vec3 *X, double *xc, double *v)
 {
-    double x = S.x + c.x * t, y = S.y + c.y * t, z = S.z + c.z * t;
-    double rho = sqrt(x * x + y * y);   /* > 0: the axis is far from the tube */
-    double k = rho - 1.0;
-    *nrm = rt_vec3_make(k * x, k * y, rho * z);
-    for (int it = 0;; it++) {
-        /* G' ρ / 2, so that the step G / G' takes one division */
-        double dgr = k * (x * c.x + y * c.y) + rho * z * c.z;
-        torus_ext lx = S.x + (torus_ext)c.x * t;
-        torus_ext ly = S.y + (torus_ext)c.y * t;
-        torus_ext lz = S.z + (torus_ext)c.z * t;
-        torus_ext lk = TORUS_SQRT_EXT(lx * lx + ly * ly) - 1;
-        double tn = (double)(t - (lk * lk + (lz - r) * (lz + r)) * (0.5 * rho / dgr));
+    double px, pxe, py, pye, pz, pze, sx, sxe, sy, sye, sz, sze;
+    double lx, ly, lz, ax, axe, ay, aye, az, aze, m, e1, m2, e2, vh, e3, vl;
+    double vn, vne, v2, v2e, w, e4, f, e5;
+    px = rt__dd_two_prod(c.x, t, &pxe);
+    py = rt__dd_two_prod(c.y, t, &pye);
+    pz = rt__dd_two_prod(c.z, t, &pze);
+    sx = rt__dd_two_sum(S.x, px, &sxe);
+    sy = rt__dd_two_sum(S.y, py, &sye);
+    sz = rt__dd_two_sum(S.z, pz, &sze);
+    lx = sxe + pxe;
+    ly = sye + pye;
+    lz = sze + pze;
+    ax = rt__dd_two_sqr(sx, &axe);
+    ay = rt__dd_two_sqr(sy, &aye);
+    az = rt__dd_two_sqr(sz, &aze);
+    axe += 2.0 * sx * lx;
+    aye += 2.0 * sy * ly;
+    aze += 2.0 * sz * lz;
+    /* v = x² + y² + z² − (1 + r²) */
+    m = rt__dd_two_sum(ax, ay, &e1);
+    m2 = rt__dd_two_sum(m, az, &e2);
+    vh = rt__dd_two_sum(m2, -K->oh, &e3);
+    vl = ((e1 + e2) + (e3 - K->ol)) + ((axe + aye) + aze);
+    vn = rt__dd_two_sum(vh, vl, &vne);    /* v may be ~0 (top circle) */
+    v2 = rt__dd_two_sqr(vn, &v2e);
+    v2e += 2.0 * vn * vne;
+    /* z² − r² */
+    w = rt__dd_two_sum(az, -K->r2h, &e4);
+    e4 += aze - K->r2l;
+    f = rt__dd_two_sum(v2, 4.0 * w, &e5);
+    *X = rt_vec3_make(sx, sy, sz);
+    *xc = (sx * c.x + sy * c.y) + sz * c.z;
+    *v = vn;
+    return f + ((e5 + v2e) + 4.0 * e4);
+}
+
+/* Newton on F along the *original* ray S + c t from t (F in double-double,
+ * its derivatives F' = 4 v X·c + 8 z c_z, F'' = 8 (X·c)² + 4 v |c|² +
+ * 8 c_z² in double), each step kept only if it stays inside the bracket
+ * [ta, tb] (the torus function has sign sa at ta): ~1 ulp for every r (the
+ * expanded quartic in u only gives ~ulp / r) and full relative accuracy of
+ * small t.  Where Newton's own second-order term is not small (a
+ * near-double root: the start may sit between the two roots of a grazing
+ * pair, where F' ~ 0 throws Newton out of the bracket), the step goes to
+ * the root of the local quadratic model on the side the sign of F points
+ * to; Newton steps follow.  The iteration stops when Newton's predicted
+ * next correction, |F''/(2F')| h², is below TORUS_POLISH_TOL |t|.
+ * *nrm: the outward normal ρ ∇G/2 = ((ρ − 1) x, (ρ − 1) y, ρ z) at the
+ * start point (sub-ulp-of-r steps do not change it). */
+static double polish_t(double t, double ta, double tb, int sa, rt_vec3 S,
+                       rt_vec3 c, const torus_dd *K, rt_vec3 *nrm)
+{
+    double c2 = (c.x * c.x + c.y * c.y) + c.z * c.z;
+    for (int it = 0; it < TORUS_POLISH_ITER; it++) {
+        rt_vec3 X;
+        double xc, v, f = torus_f_dd(t, S, c, K, &X, &xc, &v);
+        double f1 = 4.0 * v * xc + 8.0 * X.z * c.z;
+        double f2 = 8.0 * xc * xc + 4.0 * v * c2 + 8.0 * c.z * c.z;
+        double h = -f / f1, tn;
+        int model = fabs(f2 * h) > TORUS_NEWTON_QUAD * fabs(f1);
+        if (it == 0) {
+            double rho = sqrt(X.x * X.x + X.y * X.y);
+            double k = rho - 1.0;
+            *nrm = rt_vec3_make(k * X.x, k * X.y, rho * X.z);
+        }
+        if (f == 0.0)
+            return t;
+        if (model) {
+            /* the root of f + f1 h + f2 h²/2 on the side of the root */
+            double dir = (f > 0.0) == (sa > 0) ? 1.0 : -1.0;
+            double disc = f1 * f1 - 2.0 * f * f2;
+            if (disc >= 0.0) {
+                double w = -(f1 + copysign(sqrt(disc), f1));
+                double h1 = w / f2, h2 = 2.0 * f / w;
+                int ok1 = h1 * dir > 0.0, ok2 = h2 * dir > 0.0;
+                if (ok1 && (!ok2 || fabs(h1) < fabs(h2)))
+                    h = h1;
+                else if (ok2)
+                    h = h2;
+            }
+            if (!(h * dir > 0.0))
+                return t;
+        }
+        tn = t + h;
         if (!(tn >= ta && tn <= tb))
             return t;
-        if (fabs(tn - t) <= TORUS_POLISH_TOL * fabs(t) || it + 1 >= TORUS_POLISH_ITER)
+        if (!model && fabs(0.5 * f2 * h * h) <= TORUS_POLISH_TOL * fabs(f1 * tn))
             return tn;
         t = tn;
-        x = S.x + c.x * t;
-        y = S.y + c.y * t;
-        z = S.z + c.z * t;
-        rho = sqrt(x * x + y * y);
-        k = rho - 1.0;
     }
+    return t;
 }
 
 int rt_torus_hit(double r, const rt_ray *ray, rt_hitinfo hits[RT_TORUS_MAX_HITS])
@@ -507,10 +578,13 @@ int rt_torus_hit(double r, const rt_ray *ray, rt_hitinfo hits[RT_TORUS_MAX_HITS]
     R = 1.0 + r;
     if (D2 > (R + TORUS_SLACK) * (R + TORUS_SLACK))
         return 0;
-    /* R² − D2: the error class of (R − D)(R + D) (the roundings of R and D2;
-     * Sterbenz makes the difference exact near tangency) without the square
-     * root D on the chain */
-    h = R * R - D2;
+    /* the half-chord sqrt(R² − D2), widened by the rounding of R² and D2
+     * *before* the square root: near tangency to the bounding sphere (a ray
+     * grazing the outer equator, an axis-aligned ray grazing the tube's
+     * outside) R² − D2 is of the order of those roundings, and the square
+     * root magnifies them (by 1/(2h), unbounded), so a slack added only
+     * after it would cut the roots off */
+    h = R * R * (1.0 + TORUS_SLACK) - D2;
     h = (h > 0.0 ? sqrt(h) : 0.0) + TORUS_SLACK;
     lo = -h;
     hi = h;
@@ -661,10 +735,18 @@ int rt_torus_hit(double r, const rt_ray *ray, rt_hitinfo hits[RT_TORUS_MAX_HITS]
             for (int k = 0; k < nf; k++)
                 ju[fk[k]] = uf[k];
         }
-        /* 5. polish on G along the original ray */
-        for (int k = 0; k < nj_; k++)
-            tj[k] = polish_t((t0 + ju[k]) * icl, (t0 + pts[ja[k]]) * icl,
-                             (t0 + pts[jb[k]]) * icl, S, c, r, &nj[k]);
+        /* 5. polish on F in double-double along the original ray */
+        if (nj_ > 0) {
+            torus_dd K;
+            double e;
+            K.r2h = rt__dd_two_sqr(r, &K.r2l);
+            K.oh = rt__dd_fast_two_sum(1.0, K.r2h, &e);
+            K.ol = e + K.r2l;
+            for (int k = 0; k < nj_; k++)
+                tj[k] = polish_t((t0 + ju[k]) * icl, (t0 + pts[ja[k]]) * icl,
+                                 (t0 + pts[jb[k]]) * icl, sgn[ja[k]], S, c, &K,
+                                 &nj[k]);
+        }
         for (int k = 0; k < nj_; k++) {
             if (tj[k] > 0.0 && tj[k] <= DBL_MAX) {  /* |c| tiny: t may overflow */
                 rt_hitinfo *hp = &hits[n++];
