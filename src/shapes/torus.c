@@ -85,7 +85,7 @@
 /* At most this many polish steps: one on the common path (the start from
  * the quartic in u is already within ~ulp / r); a near-double root takes a
  * model step and one or two Newton steps. */
-#define TORUS_POLISH_ITER 4
+#define TORUS_POLISH_ITER 8
 
 /* The depressed quartic in u and what is needed to evaluate G on the same
  * line P0 + d u. */
@@ -321,12 +321,13 @@ static double tube_g_d(const torus_line *L, double x, double *g1, double *g2)
     return (rho - 1.0) * (rho - 1.0) + (pz - L->r) * (pz + L->r);
 }
 
-/* The root of G(P0 + d u) in [a, b], G of sign sa at a: safeguarded Newton
- * on the accurate tube function, for brackets with an end where F is lost
- * in its rounding noise (near-tangent rays, roots next to a culling end).
- * Starts from the end `start`, next to which the root is expected, with the
- * root of G's local quadratic model there (that end is usually a critical
- * point of F, where G' ~ 0 and a plain Newton step would be thrown far). */
+/* A start for the polish in [a, b], G of sign sa at a, for brackets with
+ * an end where F is lost in its rounding noise (near-tangent rays, roots
+ * next to a culling end): the root of G's local quadratic model at the end
+ * `start`, next to which the root is expected (that end is usually a
+ * critical point of F, where G' ~ 0 and a plain Newton step would be thrown
+ * far).  Only when that model has no root inside, safeguarded Newton on the
+ * accurate tube function from `start`. */
 static double g_refine(const torus_line *L, double a, double b, int sa,
                        double start)
 {
@@ -341,9 +342,14 @@ static double g_refine(const torus_line *L, double a, double b, int sa,
         x = start == a ? a + TORUS_STEP_TOL : b - TORUS_STEP_TOL;
         return x > a && x < b ? x : 0.5 * (a + b);
     }
+    /* the model root is returned as it is: the polish on F in double-double
+     * (quadratic convergence, with its own model step for near-double
+     * roots) finishes it at less cost than Newton on G in double here,
+     * which took ~5 steps (sqrt + division each) on grazing rays */
     x = model_root(start, start == a ? 1.0 : -1.0, ge, a, b);
-    if (!(x > a && x < b))
-        x = start;
+    if (x > a && x < b)
+        return x;
+    x = start;
     for (int it = 0; it < TORUS_MAX_ITER; it++) {
         double px = L->P0.x + L->d.x * x, py = L->P0.y + L->d.y * x;
         double pz = L->P0.z + L->d.z * x;
@@ -515,11 +521,23 @@ static double polish_t(double t, double ta, double tb, int sa, rt_vec3 S,
             if (!(h * dir > 0.0))
                 return t;
         }
-        tn = t + h;
-        if (!(tn >= ta && tn <= tb))
-            return t;
-        if (!model && fabs(0.5 * f2 * h * h) <= TORUS_POLISH_TOL * fabs(f1 * tn))
-            return tn;
+        if (!model) {
+            /* Newton's second-order error, p = −F'' h² / (2F'): small here
+             * (|F'' h| <= |F'| / 2), and added to the step (Chebyshev's
+             * method: third order), so that the last step rounds to the
+             * nearest double instead of landing a few hundredths of an ulp
+             * off, on the wrong side of a half-way point */
+            double p = -0.5 * f2 * h * h / f1;
+            tn = t + (h + p);
+            if (!(tn >= ta && tn <= tb))
+                return t;
+            if (fabs(p) <= TORUS_POLISH_TOL * fabs(tn))
+                return tn;
+        } else {
+            tn = t + h;
+            if (!(tn >= ta && tn <= tb))
+                return t;
+        }
         t = tn;
     }
     return t;
