@@ -204,9 +204,11 @@ static double model_root(double e, double dir, const double fe[3], double a,
         x = e + h;
     }
     if (fe[0] < 0.0) {
-        double h4 = sqrt(sqrt(-fe[0]));
-        if (!(x > a && x < b) || h4 < fabs(x - e))
-            x = e + dir * h4;
+        /* h4 = (−f)^¼ < |x − e| compared as −f < (x − e)⁴: the two square
+         * roots only when the quartic model is taken */
+        double dx2 = (x - e) * (x - e);
+        if (!(x > a && x < b) || -fe[0] < dx2 * dx2)
+            x = e + dir * sqrt(sqrt(-fe[0]));
     }
     return x;
 }
@@ -496,7 +498,7 @@ static double polish_t(double t, double ta, double tb, int sa, rt_vec3 S,
         double xc, v, f = torus_f_dd(t, S, c, K, &X, &xc, &v);
         double f1 = 4.0 * v * xc + 8.0 * X.z * c.z;
         double f2 = 8.0 * xc * xc + 4.0 * v * c2 + 8.0 * c.z * c.z;
-        double h = -f / f1, tn;
+        double i1 = 1.0 / f1, h = -f * i1, tn;
         int model = fabs(f2 * h) > TORUS_NEWTON_QUAD * fabs(f1);
         if (it == 0) {
             double rho = sqrt(X.x * X.x + X.y * X.y);
@@ -527,7 +529,7 @@ static double polish_t(double t, double ta, double tb, int sa, rt_vec3 S,
              * method: third order), so that the last step rounds to the
              * nearest double instead of landing a few hundredths of an ulp
              * off, on the wrong side of a half-way point */
-            double p = -0.5 * f2 * h * h / f1;
+            double p = -0.5 * f2 * h * h * i1;
             tn = t + (h + p);
             if (!(tn >= ta && tn <= tb))
                 return t;
