@@ -487,8 +487,8 @@ static double torus_f_dd(double t, rt_vec3 S, rt_vec3 c, const torus_dd *K,
  * the root of the local quadratic model on the side the sign of F points
  * to; Newton steps follow.  The iteration stops when Newton's predicted
  * next correction, |F''/(2F')| h², is below TORUS_POLISH_TOL |t|.
- * *nrm: the outward normal ρ ∇G/2 = ((ρ − 1) x, (ρ − 1) y, ρ z) at the
- * start point (sub-ulp-of-r steps do not change it). */
+ * *nrm: the outward normal ∇F/8 = (v x, v y, (v + 2) z)/2 (= ρ ∇G/2 on
+ * the surface) at the start point (sub-ulp-of-r steps do not change it). */
 static double polish_t(double t, double ta, double tb, int sa, rt_vec3 S,
                        rt_vec3 c, const torus_dd *K, rt_vec3 *nrm)
 {
@@ -500,11 +500,9 @@ static double polish_t(double t, double ta, double tb, int sa, rt_vec3 S,
         double f2 = 8.0 * xc * xc + 4.0 * v * c2 + 8.0 * c.z * c.z;
         double i1 = 1.0 / f1, h = -f * i1, tn;
         int model = fabs(f2 * h) > TORUS_NEWTON_QUAD * fabs(f1);
-        if (it == 0) {
-            double rho = sqrt(X.x * X.x + X.y * X.y);
-            double k = rho - 1.0;
-            *nrm = rt_vec3_make(k * X.x, k * X.y, rho * X.z);
-        }
+        if (it == 0)    /* ∇F/8: on the surface v = 2 (ρ − 1), so this is
+                         * ρ ∇G/2 = ((ρ − 1) x, (ρ − 1) y, ρ z), without ρ */
+            *nrm = rt_vec3_make(0.5 * v * X.x, 0.5 * v * X.y, (0.5 * v + 1.0) * X.z);
         if (f == 0.0)
             return t;
         if (model) {
