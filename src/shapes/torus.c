@@ -93,6 +93,7 @@ typedef struct torus_line {
     double p, q, s;          /* F(u) = u⁴ + p u² + q u + s                */
     double pm, qm, sm;       /* magnitudes of p, q, s for the error bound */
     double ebmax;            /* the error bound at max |u| on [lo, hi]    */
+    double hp;               /* 1 / (2p) when p < 0 (see first_guess)     */
     rt_vec3 P0, d;
     double r;
 } torus_line;
@@ -155,21 +156,25 @@ static double fallback_iterate(double xn, double a, double b, double fa,
     return 0.5 * (a + b);
 }
 
-/* First guess in [a, b] for a root of a function f with f'(e) = 0 at an end
- * e flagged in crit_a / crit_b: the root of the local quadratic model
- * f(e) + f''(e) (x − e)² / 2 from the end with the smaller |f| (excellent on
- * thin tori, where F ≈ 4 G is nearly quadratic across the tube); otherwise
- * regula falsi; the midpoint as a last resort.  f2a, f2b: f'' at the ends. */
+/* First guess in [a, b] for the root of F' next to an inflection point e
+ * (F''(e) = 0: the ends flagged in crit_a / crit_b, e = ±sqrt(−p/6)): the
+ * root of the local quadratic model of F', F'(e) + F'''(e) (x − e)² / 2,
+ * from the end with the smaller |F'| (excellent on thin tori, where F ≈ 4 G
+ * is nearly quadratic across the tube); otherwise regula falsi; the
+ * midpoint as a last resort.  With F''' = 24 e and e² = −p/6,
+ * −2 F'(e) / F'''(e) = F'(e) e / (2p): hp = 1/(2p), computed once per ray
+ * off the chain, leaves one square root (no division) between F'(e) and
+ * the guess. */
 static double first_guess(double a, double b, double fa, double fb,
-                          double f2a, double f2b, int crit_a, int crit_b)
+                          double hp, int crit_a, int crit_b)
 {
     double x = 0.5 * (a + b);
     if (crit_a && (!crit_b || fabs(fa) <= fabs(fb))) {
-        double w = -2.0 * fa / f2a;
+        double w = fa * a * hp;
         if (w > 0.0)
             x = a + sqrt(w);
     } else if (crit_b) {
-        double w = -2.0 * fb / f2b;
+        double w = fb * b * hp;
         if (w > 0.0)
             x = b - sqrt(w);
     }
@@ -262,7 +267,7 @@ static double crit_refine(const torus_line *L, double a, double b, int sa,
                           double fa, double fb, int crit_a, int crit_b,
                           int convex, double fx[3], int *sgn)
 {
-    double x = first_guess(a, b, fa, fb, 24.0 * a, 24.0 * b, crit_a, crit_b);
+    double x = first_guess(a, b, fa, fb, L->hp, crit_a, crit_b);
     int fell = 0, done;
     *sgn = 0;
     for (int it = 0; it < TORUS_MAX_ITER; it++) {
@@ -548,7 +553,9 @@ int rt_torus_hit(double r, const rt_ray *ray, rt_hitinfo hits[RT_TORUS_MAX_HITS]
     const rt_vec3 S = ray->start, c = ray->dir;
     torus_line L;
     rt_vec3 d, P0;
-    double len2, inv, icl, t0, e, D2, R, h, lo, hi, u_start;
+    double len2, il2, tc, sq, inv, icl, t0, e, D2, R, h, lo, hi, u_start;
+    rt_vec3 cs;
+    int ex;
     double A, B, C, rhoc, q0, G0;
     double pts[6], val[6][3];
     int sgn[6], noisy[6], np, n = 0, lo_is_start = 0;
@@ -564,32 +571,35 @@ int rt_torus_hit(double r, const rt_ray *ray, rt_hitinfo hits[RT_TORUS_MAX_HITS]
             return 0;
     }
 
-    /* 1. unit direction; |c|² is rescaled by a power of two first when it
-     * would overflow or lose precision to underflow */
+    /* 1. direction and closest approach.  |c|² is rescaled by a power of
+     * two first when it would overflow or lose precision to underflow (cs:
+     * the direction used, c itself or c 2^-ex).  P0 is formed with 1/|cs|²
+     * (one division, and the square root for d runs beside it instead of
+     * before it: P0 and the culls wait for one long operation, not two);
+     * one correction step for P0 ⟂ cs. */
     len2 = rt_vec3_dot(c, c);
     if (len2 >= DBL_MIN && len2 <= DBL_MAX) {
-        inv = 1.0 / sqrt(len2);
-        icl = inv;                        /* 1 / |c| */
-        d = rt_vec3_scale(c, inv);
+        cs = c;
+        ex = 0;
     } else {
-        int ex;
-        rt_vec3 cs;
         double m = fmax(fabs(c.x), fmax(fabs(c.y), fabs(c.z)));
         if (!(m > 0.0))
             return 0;
         (void)frexp(m, &ex);
         cs = rt_vec3_make(ldexp(c.x, -ex), ldexp(c.y, -ex), ldexp(c.z, -ex));
         len2 = rt_vec3_dot(cs, cs);       /* in [1/4, 3] */
-        inv = 1.0 / sqrt(len2);
-        icl = ldexp(inv, -ex);
-        d = rt_vec3_scale(cs, inv);
     }
-    /* closest approach to the centre, one correction step for P0 ⟂ d */
-    t0 = -rt_vec3_dot(S, d);
-    P0 = rt_vec3_add_scaled(S, d, t0);
-    e = rt_vec3_dot(P0, d);
-    P0 = rt_vec3_add_scaled(P0, d, -e);
-    t0 -= e;
+    il2 = 1.0 / len2;
+    tc = -rt_vec3_dot(S, cs) * il2;      /* in units of cs-time */
+    P0 = rt_vec3_add_scaled(S, cs, tc);
+    e = rt_vec3_dot(P0, cs) * il2;
+    P0 = rt_vec3_add_scaled(P0, cs, -e);
+    tc -= e;
+    sq = sqrt(len2);                      /* |cs| */
+    inv = sq * il2;                       /* 1 / |cs| */
+    d = rt_vec3_scale(cs, inv);
+    icl = ex == 0 ? inv : ldexp(inv, -ex);  /* 1 / |c| */
+    t0 = tc * sq;                         /* u-units: unit speed */
 
     /* 2. culling: bounding sphere, t > 0, slab */
     D2 = rt_vec3_dot(P0, P0);
@@ -666,8 +676,10 @@ int rt_torus_hit(double r, const rt_ray *ray, rt_hitinfo hits[RT_TORUS_MAX_HITS]
         double cp[4], cv[4];
         int nc = 0;
         cp[nc++] = lo;
+        L.hp = 0.0;
         if (L.p < 0.0) {
             double mm = sqrt(-L.p / 6.0);
+            L.hp = 0.5 / L.p;
             if (-mm > lo && -mm < hi) cp[nc++] = -mm;
             if (mm > lo && mm < hi) cp[nc++] = mm;
         }
