@@ -26,7 +26,7 @@
  *  5. Refine each bracketed root by safeguarded Halley on F (first guess: the
  *     local quadratic or pure-quartic model at a bracket end; the brackets
  *     iterated in lock-step so that their chains overlap), or, when a bracket
- *     end is in F's noise, by Newton on G from G's own quadratic model; then
+ *     end is in F's noise, take the root of G's own quadratic model; then
  *     polish it by Newton along the *original* ray S + c t on the torus
  *     function evaluated in double-double (error-free transforms, to ~ε²
  *     absolute: its zero is accurate to ~ulp of t for every r, where the
@@ -71,10 +71,11 @@
 /* Backstop on the iterations.  Every other step at worst bisects: 2 × 54
  * bisections shrink a bracket of length <= 4 below TORUS_STEP_TOL. */
 #define TORUS_MAX_ITER 110
-/* The Newton polish along the original ray (step 5) stops once Newton's
- * predicted next correction |F''/(2F')| h² is below this, relative to t:
- * then the returned iterate is within ~an ulp of the root (F is evaluated
- * to ~ε² absolute, far below what moves t by an ulp). */
+/* The polish along the original ray (step 5) stops once the second-order
+ * term p = −F'' h² / (2F') that its step added to Newton's h is below this,
+ * relative to t: the error left is then of third order, far below an ulp
+ * (F is evaluated to ~ε² absolute, far below what moves t by an ulp), and
+ * the step rounds to the double nearest the root. */
 #define TORUS_POLISH_TOL (0.125 * DBL_EPSILON)
 /* Newton's step h = −F/F' is trusted while its second-order term is small,
  * |F'' h| <= TORUS_NEWTON_QUAD |F'| (the quadratic model then moves the
@@ -84,7 +85,9 @@
 #define TORUS_NEWTON_QUAD 0.5
 /* At most this many polish steps: one on the common path (the start from
  * the quartic in u is already within ~ulp / r); a near-double root takes a
- * model step and one or two Newton steps. */
+ * model step and one or two more; a start from G's model next to a
+ * 4th-order contact (tangent to the top circle) up to ~6 on the oracle
+ * data. */
 #define TORUS_POLISH_ITER 8
 
 /* The depressed quartic in u and what is needed to evaluate G on the same
