@@ -450,7 +450,7 @@ static double torus_f_dd(double t, rt_vec3 S, rt_vec3 c, const torus_dd *K,
 {
     double px, pxe, py, pye, pz, pze, sx, sxe, sy, sye, sz, sze;
     double lx, ly, lz, ax, axe, ay, aye, az, aze, m, e1, m2, e2, vh, e3, vl;
-    double vn, vne, v2, v2e, w, e4, f, e5;
+    double vn, v2, v2e, w, e4, f;
     px = rt__dd_two_prod(c.x, t, &pxe);
     py = rt__dd_two_prod(c.y, t, &pye);
     pz = rt__dd_two_prod(c.z, t, &pze);
@@ -466,22 +466,28 @@ static double torus_f_dd(double t, rt_vec3 S, rt_vec3 c, const torus_dd *K,
     axe += 2.0 * sx * lx;
     aye += 2.0 * sy * ly;
     aze += 2.0 * sz * lz;
-    /* v = x² + y² + z² − (1 + r²) */
+    /* v = (x² + y²) + (z² − (1 + r²)), summed as a tree: the error terms
+     * form the longest dependency chain here, not the leading parts */
     m = rt__dd_two_sum(ax, ay, &e1);
-    m2 = rt__dd_two_sum(m, az, &e2);
-    vh = rt__dd_two_sum(m2, -K->oh, &e3);
+    m2 = rt__dd_two_sum(az, -K->oh, &e2);
+    vh = rt__dd_two_sum(m, m2, &e3);
     vl = ((e1 + e2) + (e3 - K->ol)) + ((axe + aye) + aze);
-    vn = rt__dd_two_sum(vh, vl, &vne);    /* v may be ~0 (top circle) */
-    v2 = rt__dd_two_sqr(vn, &v2e);
-    v2e += 2.0 * vn * vne;
+    /* v² = vh² + vl (2 vh + vl) without renormalising v first (v may be ~0,
+     * top circle: vl is then not small against vh, and vl² counts) */
+    v2 = rt__dd_two_sqr(vh, &v2e);
+    v2e += vl * (2.0 * vh + vl);
+    vn = vh + vl;
     /* z² − r² */
     w = rt__dd_two_sum(az, -K->r2h, &e4);
     e4 += aze - K->r2l;
-    f = rt__dd_two_sum(v2, 4.0 * w, &e5);
+    /* v² + 4w: exact (Sterbenz) when the two are within a factor two of
+     * each other, as near every root; otherwise |F| is of their size and its
+     * rounding only a relative error of the step, harmless: no two-sum */
+    f = v2 + 4.0 * w;
     *X = rt_vec3_make(sx, sy, sz);
     *xc = (sx * c.x + sy * c.y) + sz * c.z;
     *v = vn;
-    return f + ((e5 + v2e) + 4.0 * e4);
+    return f + (v2e + 4.0 * e4);
 }
 
 /* Newton on F along the *original* ray S + c t from t (F in double-double,
