@@ -13,7 +13,13 @@
  *
  *   gcc -std=c99 -O2 -c -Iinclude -Ibuild-torus/include -Isrc \
  *       -Drt_torus_hit=rt_torus_hit_prev /tmp/torus_prev.c -o /tmp/prev.o
- *   ... then add -DBENCH_PREV /tmp/prev.o to the command above.
+ *   ... then add -DBENCH_PREV -Itests /tmp/prev.o to the command above.
+ *
+ * With BENCH_PREV, `bench_torus --oracle [rounds]` instead times the two
+ * routines on the oracle data (tests/data/oracle/torus.txt, no MPFR
+ * reference), interleaved, as bench/accuracy times them; for A/B
+ * decisions build both with the library's flags (-O3 -DNDEBUG) and compare
+ * the min over rounds (see oracle_ab below).
  *
  * For each family it prints the reference crossing roots found, missed and
  * false roots, the max relative error of t (and that error divided by the
@@ -369,9 +375,124 @@ static void score(tally *T, const ray_case *k, const long double *ref, int nref,
         if (!used[j]) { if (illcond0) T->false_illcond++; else T->falses++; }
 }
 
+#ifdef BENCH_PREV
+/* ---- --oracle: rt_torus_hit against rt_torus_hit_prev on the oracle data --
+ * The torus families of tests/data/oracle/torus.txt timed as bench/accuracy
+ * times them (per family: the median of 9 passes over its rays, each pass
+ * repeated to last >= 1 ms; summary: the ray-weighted mean over all families
+ * but graze_rot_k13), the two routines alternating (which one goes first
+ * swaps every round), `rounds` rounds; per family and in total, the min and
+ * median over the rounds.  Thread CPU time, so that time the process spends
+ * descheduled on a shared machine does not count.  Also the missed / false
+ * counts of both (oracle_match.h), to catch a broken build. */
+#include "oracle_match.h"
+
+typedef int (*torus_fn)(double, const rt_ray *, rt_hitinfo *);
+
+static double cpu_ns(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+    return (double)ts.tv_sec * 1e9 + (double)ts.tv_nsec;
+}
+
+static volatile double oracle_sink;
+
+static double oracle_pass(torus_fn f, const oracle_case *cs, long n, long reps)
+{
+    rt_hitinfo h[RT_TORUS_MAX_HITS];
+    double acc = 0, t0 = cpu_ns();
+    for (long r = 0; r < reps; r++)
+        for (long i = 0; i < n; i++)
+            acc += f(cs[i].param, &cs[i].ray, h) ? h[0].t : 0;
+    oracle_sink = acc;
+    return cpu_ns() - t0;
+}
+
+#define ORACLE_MAX_FAM 32
+#define ORACLE_MAX_ROUNDS 64
+
+static int oracle_ab(const char *path, int rounds)
+{
+    static double fam_ns[2][ORACLE_MAX_FAM][ORACLE_MAX_ROUNDS], tot[2][ORACLE_MAX_ROUNDS];
+    const torus_fn fns[2] = { rt_torus_hit, rt_torus_hit_prev };
+    const char *names[2] = { "rt_torus_hit", "prev" };
+    long count, fs[ORACLE_MAX_FAM], fc[ORACLE_MAX_FAM], bad[2][2] = { { 0, 0 }, { 0, 0 } };
+    int nf = 0;
+    char err[256];
+    oracle_case *cs = oracle_load(path, &count, err, sizeof err);
+    if (!cs) {
+        fprintf(stderr, "%s\n", err);
+        return 1;
+    }
+    if (rounds < 1) rounds = 1;
+    if (rounds > ORACLE_MAX_ROUNDS) rounds = ORACLE_MAX_ROUNDS;
+    for (long i = 0; i < count; i++) {
+        if (i == 0 || strcmp(cs[i].fam, cs[i - 1].fam)) {
+            if (nf == ORACLE_MAX_FAM) break;
+            fs[nf] = i;
+            fc[nf++] = 0;
+        }
+        fc[nf - 1]++;
+    }
+    for (int m = 0; m < 2; m++)
+        for (long i = 0; i < count; i++) {
+            rt_hitinfo h[RT_TORUS_MAX_HITS];
+            oracle_match om;
+            oracle_evaluate(&cs[i], h, fns[m](cs[i].param, &cs[i].ray, h), &om);
+            if (strcmp(cs[i].fam, "graze_rot_k13")) {
+                bad[m][0] += om.missed;
+                bad[m][1] += om.falses;
+            }
+        }
+    for (int R = 0; R < rounds; R++)
+        for (int k = 0; k < 2; k++) {
+            int m = (R & 1) ? 1 - k : k;
+            double sum = 0, w = 0;
+            for (int f = 0; f < nf; f++) {
+                long reps = 1;
+                double v[9];
+                while (oracle_pass(fns[m], cs + fs[f], fc[f], reps) < 1e6 && reps < (1L << 20))
+                    reps *= 2;
+                for (int p = 0; p < 9; p++)
+                    v[p] = oracle_pass(fns[m], cs + fs[f], fc[f], reps) / ((double)reps * (double)fc[f]);
+                qsort(v, 9, sizeof v[0], cmp_double);
+                fam_ns[m][f][R] = v[4];
+                if (strcmp(cs[fs[f]].fam, "graze_rot_k13")) {
+                    sum += v[4] * (double)fc[f];
+                    w += (double)fc[f];
+                }
+            }
+            tot[m][R] = sum / w;
+        }
+    printf("%-14s %5s   %-26s   %-26s\n", "family", "rays", "rt_torus_hit min (median)", "prev min (median)");
+    for (int f = 0; f < nf; f++) {
+        printf("%-14s %5ld", cs[fs[f]].fam, fc[f]);
+        for (int m = 0; m < 2; m++) {
+            qsort(fam_ns[m][f], (size_t)rounds, sizeof(double), cmp_double);
+            printf("   %8.1f (%8.1f) ns      ", fam_ns[m][f][0], fam_ns[m][f][rounds / 2]);
+        }
+        printf("\n");
+    }
+    for (int m = 0; m < 2; m++) {
+        qsort(tot[m], (size_t)rounds, sizeof(double), cmp_double);
+        printf("%-12s all but graze_rot_k13: min %.1f, median %.1f ns/call over %d rounds;"
+               " missed %ld, false %ld\n", names[m], tot[m][0], tot[m][rounds / 2], rounds,
+               bad[m][0], bad[m][1]);
+    }
+    free(cs);
+    return 0;
+}
+#endif
+
 int main(int argc, char **argv)
 {
-    int per = argc > 1 ? atoi(argv[1]) : 400;
+    int per;
+#ifdef BENCH_PREV
+    if (argc > 1 && !strcmp(argv[1], "--oracle"))
+        return oracle_ab("tests/data/oracle/torus.txt", argc > 2 ? atoi(argv[2]) : 9);
+#endif
+    per = argc > 1 ? atoi(argv[1]) : 400;
     double *times = malloc(sizeof(double) * (size_t)per * 5 * FAM_COUNT);
     double *all_times = malloc(sizeof(double) * (size_t)per * 5 * FAM_COUNT);
     long nall = 0;
