@@ -26,17 +26,19 @@
  *  5. Refine each bracketed root by safeguarded Halley on F (first guess: the
  *     local quadratic or pure-quartic model at a bracket end; the brackets
  *     iterated in lock-step so that their chains overlap), or, when a bracket
- *     end is in F's noise, by Newton on G from G's own quadratic model; then
- *     polish it by one Newton step on G along the *original* ray S + c t
- *     (G's zero is accurate in position to ~ulp for every r; F's only to
- *     ~ulp / r), G evaluated in long double, a second step when the first
- *     was not yet small (near-tangent roots).
+ *     end is in F's noise, take the root of G's own quadratic model; then
+ *     polish it by Newton along the *original* ray S + c t on the torus
+ *     function evaluated in double-double (error-free transforms, to ~ε²
+ *     absolute: its zero is accurate to ~ulp of t for every r, where the
+ *     quartic in u gives only ~ulp / r), with a step to the root of the
+ *     local quadratic model where a near-double root makes Newton unsafe.
  *
  * Only sign changes are reported, so the hits alternate entering/exiting by
  * construction, starting from whether S is inside the tube.
  */
 #include <float.h>
 #include "rt/shapes.h"
+#include "math/dd.h"
 
 /* ---- tolerances: the only ones in this file --------------------------------
  * In the shifted unit-speed parameter u every candidate point lies in the
@@ -69,27 +71,24 @@
 /* Backstop on the iterations.  Every other step at worst bisects: 2 × 54
  * bisections shrink a bracket of length <= 4 below TORUS_STEP_TOL. */
 #define TORUS_MAX_ITER 110
-/* The Newton polish on G (step 5) is repeated while its step exceeds this,
- * relative to t: after a smaller step the next one (quadratic convergence)
- * would be far below an ulp of t.  Measured: 1e-8 leaves some
- * ill-conditioned roots (top, scale) a few ulps off. */
-#define TORUS_POLISH_TOL 1e-10
-/* At most this many polish steps: a second one only follows a start that
- * was not yet that close (near-tangent roots); more change nothing on the
- * oracle data. */
-#define TORUS_POLISH_ITER 2
-
-/* The extended type of the polish: x87 extended (11 more bits, at hardware
- * speed) where long double is that; else double (binary128 long double is
- * software-emulated, far too slow here; a long double equal to double
- * gains nothing). */
-#if LDBL_MANT_DIG == 64
-typedef long double torus_ext;
-#define TORUS_SQRT_EXT sqrtl
-#else
-typedef double torus_ext;
-#define TORUS_SQRT_EXT sqrt
-#endif
+/* The polish along the original ray (step 5) stops once the second-order
+ * term p = −F'' h² / (2F') that its step added to Newton's h is below this,
+ * relative to t: the error left is then of third order, far below an ulp
+ * (F is evaluated to ~ε² absolute, far below what moves t by an ulp), and
+ * the step rounds to the double nearest the root. */
+#define TORUS_POLISH_TOL (0.125 * DBL_EPSILON)
+/* Newton's step h = −F/F' is trusted while its second-order term is small,
+ * |F'' h| <= TORUS_NEWTON_QUAD |F'| (the quadratic model then moves the
+ * step by at most ~1/4 of itself); beyond it (near-double roots, a start
+ * between the two roots of a grazing pair) the polish steps to the root of
+ * the local quadratic model instead. */
+#define TORUS_NEWTON_QUAD 0.5
+/* At most this many polish steps: one on the common path (the start from
+ * the quartic in u is already within ~ulp / r); a near-double root takes a
+ * model step and one or two more; a start from G's model next to a
+ * 4th-order contact (tangent to the top circle) up to ~6 on the oracle
+ * data. */
+#define TORUS_POLISH_ITER 8
 
 /* The depressed quartic in u and what is needed to evaluate G on the same
  * line P0 + d u. */
@@ -97,6 +96,7 @@ typedef struct torus_line {
     double p, q, s;          /* F(u) = u⁴ + p u² + q u + s                */
     double pm, qm, sm;       /* magnitudes of p, q, s for the error bound */
     double ebmax;            /* the error bound at max |u| on [lo, hi]    */
+    double hp;               /* 1 / (2p) when p < 0 (see first_guess)     */
     rt_vec3 P0, d;
     double r;
 } torus_line;
@@ -159,21 +159,25 @@ static double fallback_iterate(double xn, double a, double b, double fa,
     return 0.5 * (a + b);
 }
 
-/* First guess in [a, b] for a root of a function f with f'(e) = 0 at an end
- * e flagged in crit_a / crit_b: the root of the local quadratic model
- * f(e) + f''(e) (x − e)² / 2 from the end with the smaller |f| (excellent on
- * thin tori, where F ≈ 4 G is nearly quadratic across the tube); otherwise
- * regula falsi; the midpoint as a last resort.  f2a, f2b: f'' at the ends. */
+/* First guess in [a, b] for the root of F' next to an inflection point e
+ * (F''(e) = 0: the ends flagged in crit_a / crit_b, e = ±sqrt(−p/6)): the
+ * root of the local quadratic model of F', F'(e) + F'''(e) (x − e)² / 2,
+ * from the end with the smaller |F'| (excellent on thin tori, where F ≈ 4 G
+ * is nearly quadratic across the tube); otherwise regula falsi; the
+ * midpoint as a last resort.  With F''' = 24 e and e² = −p/6,
+ * −2 F'(e) / F'''(e) = F'(e) e / (2p): hp = 1/(2p), computed once per ray
+ * off the chain, leaves one square root (no division) between F'(e) and
+ * the guess. */
 static double first_guess(double a, double b, double fa, double fb,
-                          double f2a, double f2b, int crit_a, int crit_b)
+                          double hp, int crit_a, int crit_b)
 {
     double x = 0.5 * (a + b);
     if (crit_a && (!crit_b || fabs(fa) <= fabs(fb))) {
-        double w = -2.0 * fa / f2a;
+        double w = fa * a * hp;
         if (w > 0.0)
             x = a + sqrt(w);
     } else if (crit_b) {
-        double w = -2.0 * fb / f2b;
+        double w = fb * b * hp;
         if (w > 0.0)
             x = b - sqrt(w);
     }
@@ -208,9 +212,11 @@ static double model_root(double e, double dir, const double fe[3], double a,
         x = e + h;
     }
     if (fe[0] < 0.0) {
-        double h4 = sqrt(sqrt(-fe[0]));
-        if (!(x > a && x < b) || h4 < fabs(x - e))
-            x = e + dir * h4;
+        /* h4 = (−f)^¼ < |x − e| compared as −f < (x − e)⁴: the two square
+         * roots only when the quartic model is taken */
+        double dx2 = (x - e) * (x - e);
+        if (!(x > a && x < b) || -fe[0] < dx2 * dx2)
+            x = e + dir * sqrt(sqrt(-fe[0]));
     }
     return x;
 }
@@ -264,7 +270,7 @@ static double crit_refine(const torus_line *L, double a, double b, int sa,
                           double fa, double fb, int crit_a, int crit_b,
                           int convex, double fx[3], int *sgn)
 {
-    double x = first_guess(a, b, fa, fb, 24.0 * a, 24.0 * b, crit_a, crit_b);
+    double x = first_guess(a, b, fa, fb, L->hp, crit_a, crit_b);
     int fell = 0, done;
     *sgn = 0;
     for (int it = 0; it < TORUS_MAX_ITER; it++) {
@@ -325,12 +331,13 @@ static double tube_g_d(const torus_line *L, double x, double *g1, double *g2)
     return (rho - 1.0) * (rho - 1.0) + (pz - L->r) * (pz + L->r);
 }
 
-/* The root of G(P0 + d u) in [a, b], G of sign sa at a: safeguarded Newton
- * on the accurate tube function, for brackets with an end where F is lost
- * in its rounding noise (near-tangent rays, roots next to a culling end).
- * Starts from the end `start`, next to which the root is expected, with the
- * root of G's local quadratic model there (that end is usually a critical
- * point of F, where G' ~ 0 and a plain Newton step would be thrown far). */
+/* A start for the polish in [a, b], G of sign sa at a, for brackets with
+ * an end where F is lost in its rounding noise (near-tangent rays, roots
+ * next to a culling end): the root of G's local quadratic model at the end
+ * `start`, next to which the root is expected (that end is usually a
+ * critical point of F, where G' ~ 0 and a plain Newton step would be thrown
+ * far).  Only when that model has no root inside, safeguarded Newton on the
+ * accurate tube function from `start`. */
 static double g_refine(const torus_line *L, double a, double b, int sa,
                        double start)
 {
@@ -345,9 +352,14 @@ static double g_refine(const torus_line *L, double a, double b, int sa,
         x = start == a ? a + TORUS_STEP_TOL : b - TORUS_STEP_TOL;
         return x > a && x < b ? x : 0.5 * (a + b);
     }
+    /* the model root is returned as it is: the polish on F in double-double
+     * (quadratic convergence, with its own model step for near-double
+     * roots) finishes it at less cost than Newton on G in double here,
+     * which took ~5 steps (sqrt + division each) on grazing rays */
     x = model_root(start, start == a ? 1.0 : -1.0, ge, a, b);
-    if (!(x > a && x < b))
-        x = start;
+    if (x > a && x < b)
+        return x;
+    x = start;
     for (int it = 0; it < TORUS_MAX_ITER; it++) {
         double px = L->P0.x + L->d.x * x, py = L->P0.y + L->d.y * x;
         double pz = L->P0.z + L->d.z * x;
@@ -417,41 +429,132 @@ static void roots_refine(const torus_line *L, int nj, const int ia[],
     }
 }
 
-/* Newton on G along the original ray S + c t from t, each step kept only if
- * it stays inside the bracket [ta, tb]: ~1 ulp of position for every r (the
- * expanded quartic only gives ~ulp / r) and full relative accuracy of small
- * t.  G itself is evaluated in torus_ext (x87: 11 more bits): in double
- * its own rounding along the ray (~r·ulp at a point ~ulp off) moves a
- * root by up to ~ulp / cos(angle of incidence), many ulps on grazing and
- * small-t roots; the step size G'/ρ (no cancellation) stays in double.
- * *nrm: the outward normal ρ ∇G/2 = ((ρ − 1) x, (ρ − 1) y, ρ z) at the
- * point before the (sub-ulp-of-r) steps. */
-static double polish_t(double t, double ta, double tb, rt_vec3 S, rt_vec3 c,
-                       double r, rt_vec3 *nrm)
+/* The torus function along the original ray, in double-double:
+ *     F(t) = v² + 4 (z² − r²),   v = |X|² − (1 + r²),   X = S + c t,
+ * which is (|X|² + 1 − r²)² − 4 (x² + y²) rearranged so that every term is
+ * O(r²) near the tube (v ≈ 2 (ρ − 1) there); F = G·H, H ≈ 4, so F has G's
+ * sign and roots.  X, |X|² and the products are formed with error-free
+ * transforms (math/dd.h), so the result's absolute error is ~ε² (about
+ * 1e-31 near the tube, plus ε²|S| for far origins): the tiny difference
+ * r² − (distance to the core circle)² that decides a grazing root survives,
+ * where a double (or x87) evaluation loses it to cancellation.  Also
+ * returns, in double, x, y, z at t (the leading parts), X·c and v (for the
+ * derivatives; accurate to ε and ε² absolute). */
+typedef struct torus_dd {
+    double r2h, r2l;             /* r² = r2h + r2l exactly               */
+    double oh, ol;               /* 1 + r² to ~ε²                         */
+} torus_dd;
+
+static double torus_f_dd(double t, rt_vec3 S, rt_vec3 c, const torus_dd *K,
+                         rt_vec3 *X, double *xc, double *v)
 {
-    double x = S.x + c.x * t, y = S.y + c.y * t, z = S.z + c.z * t;
-    double rho = sqrt(x * x + y * y);   /* > 0: the axis is far from the tube */
-    double k = rho - 1.0;
-    *nrm = rt_vec3_make(k * x, k * y, rho * z);
-    for (int it = 0;; it++) {
-        /* G' ρ / 2, so that the step G / G' takes one division */
-        double dgr = k * (x * c.x + y * c.y) + rho * z * c.z;
-        torus_ext lx = S.x + (torus_ext)c.x * t;
-        torus_ext ly = S.y + (torus_ext)c.y * t;
-        torus_ext lz = S.z + (torus_ext)c.z * t;
-        torus_ext lk = TORUS_SQRT_EXT(lx * lx + ly * ly) - 1;
-        double tn = (double)(t - (lk * lk + (lz - r) * (lz + r)) * (0.5 * rho / dgr));
-        if (!(tn >= ta && tn <= tb))
+    double px, pxe, py, pye, pz, pze, sx, sxe, sy, sye, sz, sze;
+    double lx, ly, lz, ax, axe, ay, aye, az, aze, m, e1, m2, e2, vh, e3, vl;
+    double vn, v2, v2e, w, e4, f;
+    px = rt__dd_two_prod(c.x, t, &pxe);
+    py = rt__dd_two_prod(c.y, t, &pye);
+    pz = rt__dd_two_prod(c.z, t, &pze);
+    sx = rt__dd_two_sum(S.x, px, &sxe);
+    sy = rt__dd_two_sum(S.y, py, &sye);
+    sz = rt__dd_two_sum(S.z, pz, &sze);
+    lx = sxe + pxe;
+    ly = sye + pye;
+    lz = sze + pze;
+    ax = rt__dd_two_sqr(sx, &axe);
+    ay = rt__dd_two_sqr(sy, &aye);
+    az = rt__dd_two_sqr(sz, &aze);
+    axe += 2.0 * sx * lx;
+    aye += 2.0 * sy * ly;
+    aze += 2.0 * sz * lz;
+    /* v = (x² + y²) + (z² − (1 + r²)), summed as a tree: the error terms
+     * form the longest dependency chain here, not the leading parts */
+    m = rt__dd_two_sum(ax, ay, &e1);
+    m2 = rt__dd_two_sum(az, -K->oh, &e2);
+    vh = rt__dd_two_sum(m, m2, &e3);
+    vl = ((e1 + e2) + (e3 - K->ol)) + ((axe + aye) + aze);
+    /* v² = vh² + vl (2 vh + vl) without renormalising v first (v may be ~0,
+     * top circle: vl is then not small against vh, and vl² counts) */
+    v2 = rt__dd_two_sqr(vh, &v2e);
+    v2e += vl * (2.0 * vh + vl);
+    vn = vh + vl;
+    /* z² − r² */
+    w = rt__dd_two_sum(az, -K->r2h, &e4);
+    e4 += aze - K->r2l;
+    /* v² + 4w: exact (Sterbenz) when the two are within a factor two of
+     * each other, as near every root; otherwise |F| is of their size and its
+     * rounding only a relative error of the step, harmless: no two-sum */
+    f = v2 + 4.0 * w;
+    *X = rt_vec3_make(sx, sy, sz);
+    *xc = (sx * c.x + sy * c.y) + sz * c.z;
+    *v = vn;
+    return f + (v2e + 4.0 * e4);
+}
+
+/* Newton on F along the *original* ray S + c t from t (F in double-double,
+ * its derivatives F' = 4 v X·c + 8 z c_z, F'' = 8 (X·c)² + 4 v |c|² +
+ * 8 c_z² in double), each step kept only if it stays inside the bracket
+ * [ta, tb] (the torus function has sign sa at ta): ~1 ulp for every r (the
+ * expanded quartic in u only gives ~ulp / r) and full relative accuracy of
+ * small t.  Where Newton's own second-order term is not small (a
+ * near-double root: the start may sit between the two roots of a grazing
+ * pair, where F' ~ 0 throws Newton out of the bracket), the step goes to
+ * the root of the local quadratic model on the side the sign of F points
+ * to; Newton steps follow.  The iteration stops when Newton's predicted
+ * next correction, |F''/(2F')| h², is below TORUS_POLISH_TOL |t|.
+ * *nrm: the outward normal ∇F/8 = (v x, v y, (v + 2) z)/2 (= ρ ∇G/2 on
+ * the surface) at the start point (sub-ulp-of-r steps do not change it). */
+static double polish_t(double t, double ta, double tb, int sa, rt_vec3 S,
+                       rt_vec3 c, const torus_dd *K, rt_vec3 *nrm)
+{
+    double c2 = (c.x * c.x + c.y * c.y) + c.z * c.z;
+    for (int it = 0; it < TORUS_POLISH_ITER; it++) {
+        rt_vec3 X;
+        double xc, v, f = torus_f_dd(t, S, c, K, &X, &xc, &v);
+        double f1 = 4.0 * v * xc + 8.0 * X.z * c.z;
+        double f2 = 8.0 * xc * xc + 4.0 * v * c2 + 8.0 * c.z * c.z;
+        double i1 = 1.0 / f1, h = -f * i1, tn;
+        int model = fabs(f2 * h) > TORUS_NEWTON_QUAD * fabs(f1);
+        if (it == 0)    /* ∇F/8: on the surface v = 2 (ρ − 1), so this is
+                         * ρ ∇G/2 = ((ρ − 1) x, (ρ − 1) y, ρ z), without ρ */
+            *nrm = rt_vec3_make(0.5 * v * X.x, 0.5 * v * X.y, (0.5 * v + 1.0) * X.z);
+        if (f == 0.0)
             return t;
-        if (fabs(tn - t) <= TORUS_POLISH_TOL * fabs(t) || it + 1 >= TORUS_POLISH_ITER)
-            return tn;
+        if (model) {
+            /* the root of f + f1 h + f2 h²/2 on the side of the root */
+            double dir = (f > 0.0) == (sa > 0) ? 1.0 : -1.0;
+            double disc = f1 * f1 - 2.0 * f * f2;
+            if (disc >= 0.0) {
+                double w = -(f1 + copysign(sqrt(disc), f1));
+                double h1 = w / f2, h2 = 2.0 * f / w;
+                int ok1 = h1 * dir > 0.0, ok2 = h2 * dir > 0.0;
+                if (ok1 && (!ok2 || fabs(h1) < fabs(h2)))
+                    h = h1;
+                else if (ok2)
+                    h = h2;
+            }
+            if (!(h * dir > 0.0))
+                return t;
+        }
+        if (!model) {
+            /* Newton's second-order error, p = −F'' h² / (2F'): small here
+             * (|F'' h| <= |F'| / 2), and added to the step (Chebyshev's
+             * method: third order), so that the last step rounds to the
+             * nearest double instead of landing a few hundredths of an ulp
+             * off, on the wrong side of a half-way point */
+            double p = -0.5 * f2 * h * h * i1;
+            tn = t + (h + p);
+            if (!(tn >= ta && tn <= tb))
+                return t;
+            if (fabs(p) <= TORUS_POLISH_TOL * fabs(tn))
+                return tn;
+        } else {
+            tn = t + h;
+            if (!(tn >= ta && tn <= tb))
+                return t;
+        }
         t = tn;
-        x = S.x + c.x * t;
-        y = S.y + c.y * t;
-        z = S.z + c.z * t;
-        rho = sqrt(x * x + y * y);
-        k = rho - 1.0;
     }
+    return t;
 }
 
 int rt_torus_hit(double r, const rt_ray *ray, rt_hitinfo hits[RT_TORUS_MAX_HITS])
@@ -459,7 +562,9 @@ int rt_torus_hit(double r, const rt_ray *ray, rt_hitinfo hits[RT_TORUS_MAX_HITS]
     const rt_vec3 S = ray->start, c = ray->dir;
     torus_line L;
     rt_vec3 d, P0;
-    double len2, inv, icl, t0, e, D2, R, h, lo, hi, u_start;
+    double len2, il2, tc, sq, inv, icl, t0, e, D2, R, h, lo, hi, u_start;
+    rt_vec3 cs;
+    int ex;
     double A, B, C, rhoc, q0, G0;
     double pts[6], val[6][3];
     int sgn[6], noisy[6], np, n = 0, lo_is_start = 0;
@@ -475,42 +580,48 @@ int rt_torus_hit(double r, const rt_ray *ray, rt_hitinfo hits[RT_TORUS_MAX_HITS]
             return 0;
     }
 
-    /* 1. unit direction; |c|² is rescaled by a power of two first when it
-     * would overflow or lose precision to underflow */
+    /* 1. direction and closest approach.  |c|² is rescaled by a power of
+     * two first when it would overflow or lose precision to underflow (cs:
+     * the direction used, c itself or c 2^-ex).  P0 is formed with 1/|cs|²
+     * (one division, and the square root for d runs beside it instead of
+     * before it: P0 and the culls wait for one long operation, not two);
+     * one correction step for P0 ⟂ cs. */
     len2 = rt_vec3_dot(c, c);
     if (len2 >= DBL_MIN && len2 <= DBL_MAX) {
-        inv = 1.0 / sqrt(len2);
-        icl = inv;                        /* 1 / |c| */
-        d = rt_vec3_scale(c, inv);
+        cs = c;
+        ex = 0;
     } else {
-        int ex;
-        rt_vec3 cs;
         double m = fmax(fabs(c.x), fmax(fabs(c.y), fabs(c.z)));
         if (!(m > 0.0))
             return 0;
         (void)frexp(m, &ex);
         cs = rt_vec3_make(ldexp(c.x, -ex), ldexp(c.y, -ex), ldexp(c.z, -ex));
         len2 = rt_vec3_dot(cs, cs);       /* in [1/4, 3] */
-        inv = 1.0 / sqrt(len2);
-        icl = ldexp(inv, -ex);
-        d = rt_vec3_scale(cs, inv);
     }
-    /* closest approach to the centre, one correction step for P0 ⟂ d */
-    t0 = -rt_vec3_dot(S, d);
-    P0 = rt_vec3_add_scaled(S, d, t0);
-    e = rt_vec3_dot(P0, d);
-    P0 = rt_vec3_add_scaled(P0, d, -e);
-    t0 -= e;
+    il2 = 1.0 / len2;
+    tc = -rt_vec3_dot(S, cs) * il2;      /* in units of cs-time */
+    P0 = rt_vec3_add_scaled(S, cs, tc);
+    e = rt_vec3_dot(P0, cs) * il2;
+    P0 = rt_vec3_add_scaled(P0, cs, -e);
+    tc -= e;
+    sq = sqrt(len2);                      /* |cs| */
+    inv = sq * il2;                       /* 1 / |cs| */
+    d = rt_vec3_scale(cs, inv);
+    icl = ex == 0 ? inv : ldexp(inv, -ex);  /* 1 / |c| */
+    t0 = tc * sq;                         /* u-units: unit speed */
 
     /* 2. culling: bounding sphere, t > 0, slab */
     D2 = rt_vec3_dot(P0, P0);
     R = 1.0 + r;
     if (D2 > (R + TORUS_SLACK) * (R + TORUS_SLACK))
         return 0;
-    /* R² − D2: the error class of (R − D)(R + D) (the roundings of R and D2;
-     * Sterbenz makes the difference exact near tangency) without the square
-     * root D on the chain */
-    h = R * R - D2;
+    /* the half-chord sqrt(R² − D2), widened by the rounding of R² and D2
+     * *before* the square root: near tangency to the bounding sphere (a ray
+     * grazing the outer equator, an axis-aligned ray grazing the tube's
+     * outside) R² − D2 is of the order of those roundings, and the square
+     * root magnifies them (by 1/(2h), unbounded), so a slack added only
+     * after it would cut the roots off */
+    h = R * R * (1.0 + TORUS_SLACK) - D2;
     h = (h > 0.0 ? sqrt(h) : 0.0) + TORUS_SLACK;
     lo = -h;
     hi = h;
@@ -574,8 +685,10 @@ int rt_torus_hit(double r, const rt_ray *ray, rt_hitinfo hits[RT_TORUS_MAX_HITS]
         double cp[4], cv[4];
         int nc = 0;
         cp[nc++] = lo;
+        L.hp = 0.0;
         if (L.p < 0.0) {
             double mm = sqrt(-L.p / 6.0);
+            L.hp = 0.5 / L.p;
             if (-mm > lo && -mm < hi) cp[nc++] = -mm;
             if (mm > lo && mm < hi) cp[nc++] = mm;
         }
@@ -661,10 +774,18 @@ int rt_torus_hit(double r, const rt_ray *ray, rt_hitinfo hits[RT_TORUS_MAX_HITS]
             for (int k = 0; k < nf; k++)
                 ju[fk[k]] = uf[k];
         }
-        /* 5. polish on G along the original ray */
-        for (int k = 0; k < nj_; k++)
-            tj[k] = polish_t((t0 + ju[k]) * icl, (t0 + pts[ja[k]]) * icl,
-                             (t0 + pts[jb[k]]) * icl, S, c, r, &nj[k]);
+        /* 5. polish on F in double-double along the original ray */
+        if (nj_ > 0) {
+            torus_dd K;
+            double e;
+            K.r2h = rt__dd_two_sqr(r, &K.r2l);
+            K.oh = rt__dd_fast_two_sum(1.0, K.r2h, &e);
+            K.ol = e + K.r2l;
+            for (int k = 0; k < nj_; k++)
+                tj[k] = polish_t((t0 + ju[k]) * icl, (t0 + pts[ja[k]]) * icl,
+                                 (t0 + pts[jb[k]]) * icl, sgn[ja[k]], S, c, &K,
+                                 &nj[k]);
+        }
         for (int k = 0; k < nj_; k++) {
             if (tj[k] > 0.0 && tj[k] <= DBL_MAX) {  /* |c| tiny: t may overflow */
                 rt_hitinfo *hp = &hits[n++];
