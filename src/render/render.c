@@ -9,6 +9,7 @@
 #include "scene/scene.h"
 #include "shading/shade.h"
 #include "render/camera.h"
+#include "core/alloc.h"
 #ifdef RT_HAVE_THREADS
 #include <pthread.h>
 #endif
@@ -78,21 +79,25 @@ typedef struct job {
 #define RT_RENDER_PACKET_SIDE 8
 typedef char rt__render_packet_fits[RT_RENDER_PACKET_SIDE * RT_RENDER_PACKET_SIDE <= RT_PACKET_MAX ? 1 : -1];
 
+/* Where pixel (x, y) goes: base + ((y − y0) * stride + x − x0) * 3. */
+typedef struct target {
+    float *base;
+    int x0, y0, stride;
+} target;
+
 /* Fills the pixels of block (bx, by), clipped to [x0,x1) × [y0,y1). */
-static void fill_block(const job *j, int bx, int by, int x0, int y0, int x1, int y1,
+static void fill_block(const target *t, int B, int bx, int by, int x0, int y0, int x1, int y1,
                        rt_color c)
 {
-    const rt_render_options *o = j->o;
-    const int B = o->block_size;
     int px0 = bx * B, px1 = px0 + B, py0 = by * B, py1 = py0 + B, x, y;
     if (px0 < x0) px0 = x0;
     if (px1 > x1) px1 = x1;
     if (py0 < y0) py0 = y0;
     if (py1 > y1) py1 = y1;
     for (y = py0; y < py1; y++) {
-        float *row = j->rgb + ((size_t)(y - j->buf_y0) * (size_t)j->buf_width) * 3;
+        float *row = t->base + ((size_t)(y - t->y0) * (size_t)t->stride) * 3;
         for (x = px0; x < px1; x++) {
-            float *p = row + 3 * (size_t)(x - j->buf_x0);
+            float *p = row + 3 * (size_t)(x - t->x0);
             p[0] = (float)c.r;
             p[1] = (float)c.g;
             p[2] = (float)c.b;
@@ -102,18 +107,23 @@ static void fill_block(const job *j, int bx, int by, int x0, int y0, int x1, int
 
 /* Renders tile `k` of the job: every block overlapping it, through the
  * block's centre, the pixels clipped to tile ∩ region; the rays of each
- * square of RT_RENDER_PACKET_SIDE² blocks are traced as one packet.
- * Returns the number of pixels written. */
-static long long render_tile(const job *j, int k, rt__trace *tr)
+ * square of RT_RENDER_PACKET_SIDE² blocks are traced as one packet.  The
+ * colours go to `scratch` (tile² pixels) and then row by row to the
+ * image: written straight, each packet's short row pieces missed the caches
+ * one by one (a quarter of a 2-thread render's time on 10⁴ spheres), whole
+ * rows stream.  Returns the number of pixels written. */
+static long long render_tile(const job *j, int k, float *scratch, rt__trace *tr)
 {
     const rt_render_options *o = j->o;
     const int B = o->block_size, P = RT_RENDER_PACKET_SIDE;
     int x0 = (j->tx0 + k % j->tiles_x) * j->tile, y0 = (j->ty0 + k / j->tiles_x) * j->tile;
-    int x1 = x0 + j->tile, y1 = y0 + j->tile, bx0, by0, bx1, by1, qx, qy;
+    int x1 = x0 + j->tile, y1 = y0 + j->tile, bx0, by0, bx1, by1, qx, qy, y;
+    target t;
     if (x0 < o->x0) x0 = o->x0;
     if (y0 < o->y0) y0 = o->y0;
     if (x1 > o->x1) x1 = o->x1;
     if (y1 > o->y1) y1 = o->y1;
+    t.base = scratch; t.x0 = x0; t.y0 = y0; t.stride = x1 - x0;
     bx0 = x0 / B; by0 = y0 / B; bx1 = (x1 - 1) / B; by1 = (y1 - 1) / B;
     for (qy = by0; qy <= by1; qy += P)
         for (qx = bx0; qx <= bx1; qx += P) {
@@ -128,8 +138,13 @@ static long long render_tile(const job *j, int k, rt__trace *tr)
             i = 0;
             for (by = qy; by < qy + P && by <= by1; by++)
                 for (bx = qx; bx < qx + P && bx <= bx1; bx++)
-                    fill_block(j, bx, by, x0, y0, x1, y1, c[i++]);
+                    fill_block(&t, B, bx, by, x0, y0, x1, y1, c[i++]);
         }
+    for (y = y0; y < y1; y++)
+        memcpy(j->rgb + ((size_t)(y - j->buf_y0) * (size_t)j->buf_width +
+                         (size_t)(x0 - j->buf_x0)) * 3,
+               scratch + (size_t)(y - y0) * (size_t)(x1 - x0) * 3,
+               (size_t)(x1 - x0) * 3 * sizeof *scratch);
     return (long long)(x1 - x0) * (y1 - y0);
 }
 
@@ -164,6 +179,15 @@ static void work(job *j, int threaded, int reporter)
 {
     rt__trace tr;
     double last = -1e300;     /* the first finished tile is always reported */
+    /* one tile of colours, per thread and render */
+    float *scratch = rt__realloc_array(NULL, (size_t)j->tile * (size_t)j->tile, 3 * sizeof(float));
+    if (scratch == NULL) {
+        lock(j, threaded);
+        if (j->status == RT_OK)
+            j->status = RT_ERR_OUT_OF_MEMORY;
+        unlock(j, threaded);
+        return;
+    }
     rt__trace_init(&tr);
     for (;;) {
         int k;
@@ -173,7 +197,7 @@ static void work(job *j, int threaded, int reporter)
         unlock(j, threaded);
         if (k >= j->tile_count)
             break;
-        done = render_tile(j, k, &tr);
+        done = render_tile(j, k, scratch, &tr);
         lock(j, threaded);
         j->pixels_done += done;
         done = j->pixels_done;
@@ -199,6 +223,7 @@ static void work(job *j, int threaded, int reporter)
         j->status = tr.status;
     unlock(j, threaded);
     rt__trace_release(&tr);
+    rt__free(scratch);
 }
 
 #ifdef RT_HAVE_THREADS
