@@ -72,6 +72,19 @@ static int combine(rt_csg_op op, int in_a, int in_b)
     }
 }
 
+/* *to = *from field by field: as a struct assignment gcc made it a
+ * `rep movs`, whose start-up cost was the largest single item of a boolean
+ * object's merge. */
+static void hit_copy(rt_hitinfo *to, const rt_hitinfo *from)
+{
+    to->t = from->t;
+    to->is_entering = from->is_entering;
+    to->surface = from->surface;
+    to->object = from->object;
+    to->point = from->point;
+    to->normal = from->normal;
+}
+
 /*
  * Merges a = h[ia .. ia+na) and b = h[ib .. ib+nb) into h[out ..), returning
  * the count.  `in_a`, `in_b`: whether the ray starts inside each operand.
@@ -120,7 +133,7 @@ static size_t merge(rt_csg_op op, rt_hitinfo *h, size_t ia, size_t na, size_t ib
                 chosen_from_b = j > gj;
                 chosen = chosen_from_b ? ib + j - 1 : ia + i - 1;
             }
-            h[out + m] = h[chosen];
+            hit_copy(&h[out + m], &h[chosen]);
             h[out + m].is_entering = after;
             if (op == RT_CSG_DIFFERENCE && chosen_from_b)
                 h[out + m].normal = rt_vec3_neg(h[out + m].normal);
