@@ -158,9 +158,15 @@ int rt__object_collect(const rt_object *o, const rt_ray *ray, rt__trace *tr,
         if (!rt__trace_reserve(tr, base + (size_t)n))
             return 0;
         for (i = 0; i < n; i++) {
-            tmp[i].normal = rt__object_normal_out(o, tmp[i].normal);
-            tmp[i].object = o;
-            tr->hits[base + (size_t)i] = tmp[i];
+            /* field by field into place: changing tmp[i] and then copying
+             * it whole reloaded the fresh stores (a store-forwarding stall) */
+            rt_hitinfo *d = &tr->hits[base + (size_t)i];
+            d->t = tmp[i].t;
+            d->is_entering = tmp[i].is_entering;
+            d->surface = tmp[i].surface;
+            d->object = o;
+            d->point = tmp[i].point;
+            d->normal = rt__object_normal_out(o, tmp[i].normal);
         }
         *count = (size_t)n;
         /* with no crossing the ray is wholly inside or outside: only the
@@ -196,8 +202,13 @@ int rt__object_collect(const rt_object *o, const rt_ray *ray, rt__trace *tr,
     m = merge(o->u.csg->op, tr->hits, base, na, base + na, nb, base + na + nb, in_a, in_b);
     for (k = 0; k < m; k++) {
         rt_hitinfo *h = &tr->hits[base + k];
-        *h = tr->hits[base + na + nb + k];
-        h->normal = rt__object_normal_out(o, h->normal);
+        const rt_hitinfo *from = &tr->hits[base + na + nb + k];
+        h->t = from->t;
+        h->is_entering = from->is_entering;
+        h->surface = from->surface;
+        h->object = from->object;
+        h->point = from->point;
+        h->normal = rt__object_normal_out(o, from->normal);
     }
     *count = m;
     *inside = combine(o->u.csg->op, in_a, in_b);
