@@ -157,11 +157,13 @@ static void fuzz_generic(const rt_ray *ray, double s, unsigned flags, double r, 
     check_generic(ray, h, rt_torus_hit(0.25, ray, h), RT_TORUS_MAX_HITS, moderate);
     where = "floating-point flags of a degenerate ray";
     /* a degenerate ray raises no divide-by-zero, and no overflow unless
-     * its finite components are themselves huge (squaring 1e200 overflows
-     * before the routine can see the NaN elsewhere in the ray) */
+     * its finite components are themselves huge: the sphere's common path
+     * squares the components of S × c (its division-free discriminant
+     * a − |S × c|²) before it can see a NaN elsewhere in the ray, and with
+     * components of 1e77 those squares reach 1e308 */
     if (deg)
-        CHECK(!fetestexcept(largest_finite(ray) <= 1e100 ? FE_DIVBYZERO | FE_OVERFLOW
-                                                          : FE_DIVBYZERO));
+        CHECK(!fetestexcept(largest_finite(ray) <= 1e75 ? FE_DIVBYZERO | FE_OVERFLOW
+                                                         : FE_DIVBYZERO));
 }
 
 /* An affine matrix from 12 numbers (last row 0 0 0 1), or now and then all
