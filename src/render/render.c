@@ -179,8 +179,11 @@ static void work(job *j, int threaded, int reporter)
 {
     rt__trace tr;
     double last = -1e300;     /* the first finished tile is always reported */
-    /* one tile of colours, per thread and render */
-    float *scratch = rt__realloc_array(NULL, (size_t)j->tile * (size_t)j->tile, 3 * sizeof(float));
+    /* one tile of colours, per thread and render (a tile clipped to the
+     * region is never wider or taller than the region) */
+    int rw = j->o->x1 - j->o->x0, rh = j->o->y1 - j->o->y0;
+    size_t tw = (size_t)(j->tile < rw ? j->tile : rw), th = (size_t)(j->tile < rh ? j->tile : rh);
+    float *scratch = rt__realloc_array(NULL, tw * th, 3 * sizeof(float));
     if (scratch == NULL) {
         lock(j, threaded);
         if (j->status == RT_OK)
