@@ -85,4 +85,45 @@ static inline double rt__bvh_enter(const rt__bvh_node *n, const rt__bvh_ray *r, 
     }
     return t0 <= t1 ? t0 : INFINITY;
 }
+/* Front-to-back traversal for closest hits: at an inner node both children
+ * are tested and the nearer entered first; the farther waits with its entry
+ * time and is dropped if a closer hit has been found by the time it would
+ * be popped. */
+typedef struct rt__bvh_wait {
+    uint32_t node;
+    double t;
+} rt__bvh_wait;
+
+/* After inner node children l and r were tested (entry times tl and tr,
+ * +inf when not met): *next = the nearer met child, the farther pushed when
+ * both are met; 0 when neither is. */
+static inline int rt__bvh_descend(uint32_t l, double tl, uint32_t r, double tr,
+                                  rt__bvh_wait *stack, int *sp, uint32_t *next)
+{
+    if (tl < INFINITY && tr < INFINITY) {
+        if (tr < tl) { uint32_t u = l; double v = tl; l = r; tl = tr; r = u; tr = v; }
+        stack[*sp].node = r;
+        stack[*sp].t = tr;
+        (*sp)++;
+        *next = l;
+        return 1;
+    }
+    if (tl < INFINITY) { *next = l; return 1; }
+    if (tr < INFINITY) { *next = r; return 1; }
+    return 0;
+}
+
+/* Pops the nearest waiting node still in front of tmax into *next; 0 when
+ * none is left. */
+static inline int rt__bvh_pop(rt__bvh_wait *stack, int *sp, double tmax, uint32_t *next)
+{
+    while (*sp > 0) {
+        (*sp)--;
+        if (stack[*sp].t < tmax) {
+            *next = stack[*sp].node;
+            return 1;
+        }
+    }
+    return 0;
+}
 #endif

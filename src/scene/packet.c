@@ -112,7 +112,7 @@ void rt__scene_closest_packet(const rt_scene *s, const rt_ray *rays, int n, rt__
     rt__bvh_ray br[RT_PACKET_MAX];
     packet p;
     const rt__bvh_node *nodes = s->bvh.nodes;
-    struct { uint32_t node; double t; } stack[RT_BVH_MAX_DEPTH];
+    rt__bvh_wait stack[RT_BVH_MAX_DEPTH];
     int sp = 0, i;
     uint32_t node = 0;
     double tmax;
@@ -140,43 +140,26 @@ void rt__scene_closest_packet(const rt_scene *s, const rt_ray *rays, int n, rt__
     /* front to back as in rt__scene_closest_skip, with the packet's entry
      * times and the farthest of its best hits as the cut-off */
     tmax = farthest_best(out, n);
-    if (packet_enter(&nodes[0], &p, tmax) == INFINITY)
-        sp = -1;
-    while (sp >= 0) {
-        const rt__bvh_node *nd = &nodes[node];
-        if (nd->count > 0) {
-            for (i = 0; i < n; i++) {
-                uint32_t k;
-                if (rt__bvh_enter(nd, &br[i], out[i].hit.t) == INFINITY)
-                    continue;
-                for (k = 0; k < nd->count; k++)
-                    rt__closest_test(s->bvh_objects[nd->index + k], &rays[i], tr, &out[i]);
-            }
-            tmax = farthest_best(out, n);
-        } else {
-            uint32_t l = node + 1, r = nd->index;
-            double tl = packet_enter(&nodes[l], &p, tmax);
-            double tr_ = packet_enter(&nodes[r], &p, tmax);
-            if (tl < INFINITY && tr_ < INFINITY) {
-                if (tr_ < tl) { uint32_t u = l; double v = tl; l = r; tl = tr_; r = u; tr_ = v; }
-                stack[sp].node = r;
-                stack[sp].t = tr_;
-                sp++;
-                node = l;
+    if (packet_enter(&nodes[0], &p, tmax) < INFINITY)
+        for (;;) {
+            const rt__bvh_node *nd = &nodes[node];
+            if (nd->count > 0) {
+                for (i = 0; i < n; i++) {
+                    uint32_t k;
+                    if (rt__bvh_enter(nd, &br[i], out[i].hit.t) == INFINITY)
+                        continue;
+                    for (k = 0; k < nd->count; k++)
+                        rt__closest_test(s->bvh_objects[nd->index + k], &rays[i], tr, &out[i]);
+                }
+                tmax = farthest_best(out, n);
+            } else if (rt__bvh_descend(node + 1, packet_enter(&nodes[node + 1], &p, tmax),
+                                       nd->index, packet_enter(&nodes[nd->index], &p, tmax),
+                                       stack, &sp, &node)) {
                 continue;
             }
-            if (tl < INFINITY) { node = l; continue; }
-            if (tr_ < INFINITY) { node = r; continue; }
-        }
-        for (;;) {
-            if (--sp < 0)
+            if (!rt__bvh_pop(stack, &sp, tmax, &node))
                 break;
-            if (stack[sp].t < tmax) {
-                node = stack[sp].node;
-                break;
-            }
         }
-    }
     for (i = 0; i < n; i++)
         found[i] = out[i].object != NULL;
 }

@@ -475,49 +475,29 @@ int rt__scene_closest_skip(const rt_scene *s, const rt_ray *ray, const rt_object
         if (s->loose[i] != skip)
             rt__closest_test(s->loose[i], ray, tr, &c);
     if (s->bvh.node_count > 0) {
-        /* Front to back: at an inner node both children are tested and the
-         * nearer entered first; the farther waits on the stack with its
-         * entry time and is dropped if a closer hit has been found since. */
-        struct { uint32_t node; double t; } stack[RT_BVH_MAX_DEPTH];
+        /* front to back (rt__bvh_descend, rt__bvh_pop) */
+        rt__bvh_wait stack[RT_BVH_MAX_DEPTH];
         const rt__bvh_node *nodes = s->bvh.nodes;
         int sp = 0;
         uint32_t node = 0;
         rt__bvh_ray br;
         rt__bvh_ray_init(&br, ray->start, ray->dir);
-        if (rt__bvh_enter(&nodes[0], &br, c.hit.t) == INFINITY)
-            sp = -1;
-        while (sp >= 0) {
-            const rt__bvh_node *n = &nodes[node];
-            if (n->count > 0) {
-                uint32_t k;
-                for (k = 0; k < n->count; k++)
-                    if (s->bvh_objects[n->index + k] != skip)
-                        rt__closest_test(s->bvh_objects[n->index + k], ray, tr, &c);
-            } else {
-                uint32_t l = node + 1, r = n->index;
-                double tl = rt__bvh_enter(&nodes[l], &br, c.hit.t);
-                double tr_ = rt__bvh_enter(&nodes[r], &br, c.hit.t);
-                if (tl < INFINITY && tr_ < INFINITY) {
-                    if (tr_ < tl) { uint32_t u = l; double v = tl; l = r; tl = tr_; r = u; tr_ = v; }
-                    stack[sp].node = r;
-                    stack[sp].t = tr_;
-                    sp++;
-                    node = l;
+        if (rt__bvh_enter(&nodes[0], &br, c.hit.t) < INFINITY)
+            for (;;) {
+                const rt__bvh_node *n = &nodes[node];
+                if (n->count > 0) {
+                    uint32_t k;
+                    for (k = 0; k < n->count; k++)
+                        if (s->bvh_objects[n->index + k] != skip)
+                            rt__closest_test(s->bvh_objects[n->index + k], ray, tr, &c);
+                } else if (rt__bvh_descend(node + 1, rt__bvh_enter(&nodes[node + 1], &br, c.hit.t),
+                                           n->index, rt__bvh_enter(&nodes[n->index], &br, c.hit.t),
+                                           stack, &sp, &node)) {
                     continue;
                 }
-                if (tl < INFINITY) { node = l; continue; }
-                if (tr_ < INFINITY) { node = r; continue; }
-            }
-            /* pop the nearest waiting node still in front of the best hit */
-            for (;;) {
-                if (--sp < 0)
+                if (!rt__bvh_pop(stack, &sp, c.hit.t, &node))
                     break;
-                if (stack[sp].t < c.hit.t) {
-                    node = stack[sp].node;
-                    break;
-                }
             }
-        }
     }
     if (c.object == NULL)
         return 0;
