@@ -40,4 +40,28 @@ static rt_object *random_object(int k)
     return o;
 }
 
+/* Adds n random objects to s, every third of coloured glass (so feelers
+ * filter light through them), and with `floor` an unbounded plane below
+ * them (tested outside the BVH). */
+static inline void add_random_glass_objects(rt_scene *s, int n, int floor)
+{
+    rt_material glass;
+    int i;
+    rt_material_init(&glass);
+    glass.transparency = rt_color_make(0.9, 0.7, 0.5);
+    for (i = 0; i < n; i++) {
+        rt_object *o = random_object(i);
+        if (i % 3 == 0)
+            assert_int_equal(rt_object_set_material(o, &glass), RT_OK);
+        assert_int_equal(rt_scene_add_object(s, o), RT_OK);
+    }
+    if (floor) {
+        rt_object *p = NULL;
+        rt_mat4 down = rt_mat4_translate(rt_vec3_make(0, 0, -30));
+        assert_int_equal(rt_object_create_plane(&p), RT_OK);
+        assert_int_equal(rt_object_set_transform(p, &down), RT_OK);
+        assert_int_equal(rt_scene_add_object(s, p), RT_OK);
+    }
+}
+
 #endif

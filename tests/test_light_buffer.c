@@ -10,24 +10,9 @@
 static rt_scene *scene_with_lights(int n, rt_vec3 *lights, int nl)
 {
     rt_scene *s = NULL;
-    rt_material glass;
     int i;
-    rt_material_init(&glass);
-    glass.transparency = rt_color_make(0.9, 0.7, 0.5);
     assert_int_equal(rt_scene_create(&s), RT_OK);
-    for (i = 0; i < n; i++) {
-        rt_object *o = random_object(i);
-        if (i % 3 == 0)
-            assert_int_equal(rt_object_set_material(o, &glass), RT_OK);
-        assert_int_equal(rt_scene_add_object(s, o), RT_OK);
-    }
-    {
-        rt_object *p = NULL;
-        rt_mat4 down = rt_mat4_translate(rt_vec3_make(0, 0, -30));
-        assert_int_equal(rt_object_create_plane(&p), RT_OK);
-        assert_int_equal(rt_object_set_transform(p, &down), RT_OK);
-        assert_int_equal(rt_scene_add_object(s, p), RT_OK);
-    }
+    add_random_glass_objects(s, n, 1);
     for (i = 0; i < nl; i++) {
         rt_light l;
         l.position = lights[i];

@@ -112,17 +112,8 @@ static void packets_with_axis_aligned_or_diverging_rays_fall_back_exactly(void *
 static rt_scene *random_glass_scene(int n)
 {
     rt_scene *s = NULL;
-    rt_material glass;
-    int i;
-    rt_material_init(&glass);
-    glass.transparency = rt_color_make(0.9, 0.7, 0.5);
     assert_int_equal(rt_scene_create(&s), RT_OK);
-    for (i = 0; i < n; i++) {
-        rt_object *o = random_object(i);
-        if (i % 3 == 0)
-            assert_int_equal(rt_object_set_material(o, &glass), RT_OK);
-        assert_int_equal(rt_scene_add_object(s, o), RT_OK);
-    }
+    add_random_glass_objects(s, n, 0);
     assert_int_equal(rt_scene_commit(s), RT_OK);
     return s;
 }
