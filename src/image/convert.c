@@ -112,3 +112,16 @@ const unsigned char *rt__image_source_row(const rt__image_source *src, int y, in
     rt__image_samples_to_bytes(src->rgb + (size_t)y * row_len, row_len, src->transfer, row);
     return row;
 }
+
+rt_status rt__image_source_init(rt__image_source *src, const char *path, const float *rgb,
+                                const unsigned char *bytes, int width, int height,
+                                rt_transfer transfer)
+{
+    if (path == NULL || !rt__image_transfer_valid(transfer))
+        return RT_ERR_INVALID_ARGUMENT;
+    src->rgb = rgb;
+    src->bytes = bytes;
+    src->transfer = transfer;
+    return rt__image_check_size(rgb != NULL ? (const void *)rgb : (const void *)bytes, width,
+                                height);
+}

@@ -42,6 +42,13 @@ typedef struct rt__image_source {
 RT_IMAGE_INTERNAL const unsigned char *rt__image_source_row(const rt__image_source *src, int y,
                                                             int width, unsigned char *row);
 
+/* The checks every writer makes (path, transfer, pointer and size: see
+ * rt__image_check_size), then *src set to floats `rgb` or bytes `bytes`
+ * (one of them NULL).  RT_OK, or the error to return. */
+RT_IMAGE_INTERNAL rt_status rt__image_source_init(rt__image_source *src, const char *path,
+                                                  const float *rgb, const unsigned char *bytes,
+                                                  int width, int height, rt_transfer transfer);
+
 /* The PPM and PNG writers over a source (arguments checked by the caller). */
 RT_IMAGE_INTERNAL rt_status rt__image_write_ppm_source(const char *path,
                                                        const rt__image_source *src,

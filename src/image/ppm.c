@@ -14,16 +14,8 @@ rt_status rt_image_write_ppm(const char *path, const float *rgb, int width,
                              int height, rt_transfer transfer)
 {
     rt__image_source src;
-    rt_status st;
-    if (path == NULL || !rt__image_transfer_valid(transfer))
-        return RT_ERR_INVALID_ARGUMENT;
-    st = rt__image_check_size(rgb, width, height);
-    if (st != RT_OK)
-        return st;
-    src.rgb = rgb;
-    src.bytes = NULL;
-    src.transfer = transfer;
-    return rt__image_write_ppm_source(path, &src, width, height);
+    rt_status st = rt__image_source_init(&src, path, rgb, NULL, width, height, transfer);
+    return st != RT_OK ? st : rt__image_write_ppm_source(path, &src, width, height);
 }
 
 rt_status rt__image_write_ppm_source(const char *path, const rt__image_source *src, int width,

@@ -60,20 +60,14 @@ rt_status rt_image_write_bytes(const char *path, const unsigned char *bytes, int
                                int height, rt_transfer transfer)
 {
     rt__image_source src;
-    const char *ext;
+    const char *ext = path != NULL ? extension(path) : NULL;
     rt_status st;
 
-    if (path == NULL || !rt__image_transfer_valid(transfer))
-        return RT_ERR_INVALID_ARGUMENT;
-    ext = extension(path);
     if (ext == NULL || !(ext_is(ext, "ppm") || ext_is(ext, "png")))
         return RT_ERR_INVALID_ARGUMENT;
-    st = rt__image_check_size(bytes, width, height);
+    st = rt__image_source_init(&src, path, NULL, bytes, width, height, transfer);
     if (st != RT_OK)
         return st;
-    src.rgb = NULL;
-    src.bytes = bytes;
-    src.transfer = transfer;
     if (ext_is(ext, "ppm"))
         return rt__image_write_ppm_source(path, &src, width, height);
     return rt__image_write_png_source(path, &src, width, height);
