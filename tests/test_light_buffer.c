@@ -93,6 +93,8 @@ static void cell_of_a_direction(void **state)
     assert_true(rt__light_buffer_cell(rt_vec3_make(1e-300, -3e-300, 2e-300)) < RT_LIGHT_BUFFER_CELLS);
     assert_true(rt__light_buffer_cell(rt_vec3_make(1e300, -3e300, 2e300)) < RT_LIGHT_BUFFER_CELLS);
     assert_int_equal(rt__light_buffer_cell(rt_vec3_make(0, 0, 0)), RT_LIGHT_BUFFER_NO_CELL);
+    /* subnormal: the cell's scale would overflow (found by fuzz_shapes) */
+    assert_int_equal(rt__light_buffer_cell(rt_vec3_make(4e-320, 0, 1e-321)), RT_LIGHT_BUFFER_NO_CELL);
     assert_int_equal(rt__light_buffer_cell(rt_vec3_make(NAN, 1, 0)), RT_LIGHT_BUFFER_NO_CELL);
     assert_int_equal(rt__light_buffer_cell(rt_vec3_make(INFINITY, 1, 0)), RT_LIGHT_BUFFER_NO_CELL);
 }

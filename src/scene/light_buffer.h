@@ -65,6 +65,10 @@ static inline uint32_t rt__light_buffer_cell(rt_vec3 d)
         return RT_LIGHT_BUFFER_NO_CELL;
     m = 0.5 * RT_LIGHT_BUFFER_RES / m;      /* one division: the lists' margin
                                               covers its extra rounding */
+    if (!(m <= DBL_MAX))
+        return RT_LIGHT_BUFFER_NO_CELL;     /* a subnormal direction: its
+                                               scale overflows (0 · inf) */
+    /* |u|, |v| <= the largest component, so both are within [0, RES] */
     i = (int)(u * m + 0.5 * RT_LIGHT_BUFFER_RES);
     j = (int)(v * m + 0.5 * RT_LIGHT_BUFFER_RES);
     if (i > RT_LIGHT_BUFFER_RES - 1) i = RT_LIGHT_BUFFER_RES - 1;
