@@ -16,6 +16,8 @@
  * alone would (a leaf's box lies inside its ancestors'). */
 #include <math.h>
 #include "scene/scene.h"
+#include "shapes/sphere.h"
+#include "shapes/plane.h"
 
 typedef struct packet {
     double o_near[3], o_far[3];    /* the start coordinate giving the least
@@ -97,23 +99,169 @@ static int packet_is_tight(const packet *p)
     return 1;
 }
 
-static double farthest_best(const rt__closest *c, int n)
+/* The closest-hit packet's rays as arrays, for leaf loops the compiler can
+ * vectorize: starts, directions, reciprocals (rt__bvh_ray's) and each
+ * ray's best time so far (a copy of its out[i].hit.t). */
+typedef struct packet_rays {
+    double o[3][RT_PACKET_MAX], d[3][RT_PACKET_MAX], inv[3][RT_PACKET_MAX];
+    double best[RT_PACKET_MAX];
+} packet_rays;
+
+static double farthest_best(const packet_rays *r, int n)
 {
-    double m = c[0].hit.t;
+    double m = r->best[0];
     int i;
     for (i = 1; i < n; i++)
-        if (c[i].hit.t > m) m = c[i].hit.t;
+        m = r->best[i] > m ? r->best[i] : m;
     return m;
+}
+
+/* The rays of the packet that enter leaf nd by their own slab tests
+ * (rt__bvh_enter over [0, best]: the same operations, with the face order
+ * common to the packet): their indices in idx, increasing; returns how
+ * many. */
+static int leaf_enter(const rt__bvh_node *nd, const packet *p, const packet_rays *r, int n,
+                      int *idx)
+{
+    const float *f = nd->lo;
+    const double nx = f[p->near[0]], ny = f[p->near[1]], nz = f[p->near[2]];
+    const double fx = f[p->far[0]], fy = f[p->far[1]], fz = f[p->far[2]];
+    double gap[RT_PACKET_MAX];
+    int i, m = 0;
+    for (i = 0; i < n; i++) {       /* selects, not branches: vectorized */
+        double t0 = 0, t1 = r->best[i], tn, tf;
+        tn = (nx - r->o[0][i]) * r->inv[0][i];
+        tf = (fx - r->o[0][i]) * r->inv[0][i] * RT_BVH_SLAB_SLACK;
+        t0 = tn > t0 ? tn : t0;
+        t1 = tf < t1 ? tf : t1;
+        tn = (ny - r->o[1][i]) * r->inv[1][i];
+        tf = (fy - r->o[1][i]) * r->inv[1][i] * RT_BVH_SLAB_SLACK;
+        t0 = tn > t0 ? tn : t0;
+        t1 = tf < t1 ? tf : t1;
+        tn = (nz - r->o[2][i]) * r->inv[2][i];
+        tf = (fz - r->o[2][i]) * r->inv[2][i] * RT_BVH_SLAB_SLACK;
+        t0 = tn > t0 ? tn : t0;
+        t1 = tf < t1 ? tf : t1;
+        /* t0 is never NaN nor below 0, t1 never NaN: t1 − t0 >= 0 exactly
+         * when t0 <= t1 and t0 < inf, rt__bvh_enter's "met" (a difference of
+         * finite doubles keeps its sign; inf − inf is NaN) */
+        gap[i] = t1 - t0;
+    }
+    for (i = 0; i < n; i++) {
+        idx[m] = i;
+        m += gap[i] >= 0;
+    }
+    return m;
+}
+
+/* The closest-hit tests of the loose objects (unbounded: every ray meets
+ * them), each ray in the order one ray alone would test them.  A plane (a
+ * scene's floor) is tested for all rays at once: the generic rays formed
+ * as rt__object_generic_ray forms them, the times by rt__plane_times. */
+static void loose_test(const rt_scene *s, const rt_ray *rays, int n, const packet_rays *r,
+                       rt__closest *out, rt__trace *tr)
+{
+    double gs[3][RT_PACKET_MAX], gc[3][RT_PACKET_MAX], t[RT_PACKET_MAX];
+    const double *const sp[3] = { gs[0], gs[1], gs[2] };
+    const double *const cp[3] = { gc[0], gc[1], gc[2] };
+    size_t k;
+    int i, a;
+    for (k = 0; k < s->loose_count; k++) {
+        const rt_object *o = s->loose[k];
+        if (o->kind != RT_SHAPE_PLANE) {
+            for (i = 0; i < n; i++)
+                rt__closest_test(o, &rays[i], tr, &out[i]);
+            continue;
+        }
+        if (o->general) {
+            const rt_mat4 *m = &o->x.affine->inv;
+            for (a = 0; a < 3; a++)
+                for (i = 0; i < n; i++) {   /* rt_mat4_transform_point, _dir */
+                    gs[a][i] = m->m[a][0] * r->o[0][i] + m->m[a][1] * r->o[1][i] +
+                               m->m[a][2] * r->o[2][i] + m->m[a][3];
+                    gc[a][i] = m->m[a][0] * r->d[0][i] + m->m[a][1] * r->d[1][i] +
+                               m->m[a][2] * r->d[2][i];
+                }
+        } else {
+            const double kk = o->x.sim.inv_s;
+            for (a = 0; a < 3; a++)
+                for (i = 0; i < n; i++) {
+                    gs[a][i] = (r->o[a][i] - o->x.sim.t[a]) * kk;
+                    gc[a][i] = r->d[a][i] * kk;
+                }
+        }
+        rt__plane_times(n, sp, cp, t);
+        tr->stats.shape_tests[RT_SHAPE_PLANE] += (uint64_t)n;
+        for (i = 0; i < n; i++)
+            if (t[i] < out[i].hit.t) {      /* false for NaN: no hit */
+                out[i].hit.t = t[i];
+                out[i].hit.is_entering = gc[2][i] < 0;
+                out[i].hit.surface = 0;
+                out[i].hit.normal = rt_vec3_make(0, 0, 1);
+                out[i].object = o;
+                out[i].is_boolean = 0;
+            }
+    }
+}
+
+/* Below this many rays entering a leaf, its spheres are tested ray by ray
+ * without the all-rays filter (gathering the rays costs more than the
+ * filter saves). */
+#define RT_PACKET_FILTER_MIN 4
+
+/* The closest-hit tests of leaf nd for the m rays idx[0..m) that enter it.
+ * For a sphere placed by a similarity (most objects of big scenes) the rays
+ * its own test surely misses are first dropped all at once
+ * (rt__sphere_sure_misses: the same verdict, bit for bit); the rest are
+ * tested one by one.  Every ray meets the leaf's objects in the order one
+ * ray alone would. */
+static void leaf_test(const rt_scene *s, const rt__bvh_node *nd, const rt_ray *rays,
+                      const int *idx, int m, packet_rays *r, rt__closest *out,
+                      rt__trace *tr)
+{
+    double go[3][RT_PACKET_MAX], gd[3][RT_PACKET_MAX];
+    const double *const o[3] = { go[0], go[1], go[2] };
+    const double *const d[3] = { gd[0], gd[1], gd[2] };
+    int64_t test[RT_PACKET_MAX];
+    int gathered = 0, j, a;
+    uint32_t k;
+    for (k = 0; k < nd->count; k++) {
+        const rt_object *obj = s->bvh_objects[nd->index + k];
+        if (obj->kind == RT_SHAPE_SPHERE && !obj->general && m >= RT_PACKET_FILTER_MIN) {
+            if (!gathered) {
+                for (j = 0; j < m; j++)
+                    for (a = 0; a < 3; a++) {
+                        go[a][j] = r->o[a][idx[j]];
+                        gd[a][j] = r->d[a][idx[j]];
+                    }
+                gathered = 1;
+            }
+            rt__sphere_sure_misses(m, o, d, obj->x.sim.t, obj->x.sim.inv_s, test);
+            for (j = 0; j < m; j++)
+                if (test[j])
+                    rt__closest_test(obj, &rays[idx[j]], tr, &out[idx[j]]);
+            /* a dropped ray was tested too, as the counts say */
+            for (j = 0; j < m; j++)
+                tr->stats.shape_tests[RT_SHAPE_SPHERE] += test[j] == 0;
+        } else {
+            for (j = 0; j < m; j++)
+                rt__closest_test(obj, &rays[idx[j]], tr, &out[idx[j]]);
+        }
+    }
+    for (j = 0; j < m; j++)
+        r->best[idx[j]] = out[idx[j]].hit.t;
 }
 
 void rt__scene_closest_packet(const rt_scene *s, const rt_ray *rays, int n, rt__closest *out,
                               int *found, rt__trace *tr)
 {
     rt__bvh_ray br[RT_PACKET_MAX];
+    packet_rays r;
+    int idx[RT_PACKET_MAX];
     packet p;
     const rt__bvh_node *nodes = s->bvh.nodes;
     rt__bvh_wait stack[RT_BVH_MAX_DEPTH];
-    int sp = 0, i;
+    int sp = 0, i, a;
     uint32_t node = 0;
     double tmax;
 
@@ -130,28 +278,30 @@ void rt__scene_closest_packet(const rt_scene *s, const rt_ray *rays, int n, rt__
         return;
     }
     for (i = 0; i < n; i++) {
-        size_t k;
         out[i].hit.t = INFINITY;
         out[i].object = NULL;
         out[i].is_boolean = 0;
-        for (k = 0; k < s->loose_count; k++)
-            rt__closest_test(s->loose[k], &rays[i], tr, &out[i]);
+        for (a = 0; a < 3; a++) {
+            r.o[a][i] = br[i].o[a];
+            r.inv[a][i] = br[i].inv[a];
+        }
+        r.d[0][i] = rays[i].dir.x;
+        r.d[1][i] = rays[i].dir.y;
+        r.d[2][i] = rays[i].dir.z;
     }
+    loose_test(s, rays, n, &r, out, tr);
+    for (i = 0; i < n; i++)
+        r.best[i] = out[i].hit.t;
     /* front to back as in rt__scene_closest_skip, with the packet's entry
      * times and the farthest of its best hits as the cut-off */
-    tmax = farthest_best(out, n);
+    tmax = farthest_best(&r, n);
     if (packet_enter(&nodes[0], &p, tmax) < INFINITY)
         for (;;) {
             const rt__bvh_node *nd = &nodes[node];
             if (nd->count > 0) {
-                for (i = 0; i < n; i++) {
-                    uint32_t k;
-                    if (rt__bvh_enter(nd, &br[i], out[i].hit.t) == INFINITY)
-                        continue;
-                    for (k = 0; k < nd->count; k++)
-                        rt__closest_test(s->bvh_objects[nd->index + k], &rays[i], tr, &out[i]);
-                }
-                tmax = farthest_best(out, n);
+                int m = leaf_enter(nd, &p, &r, n, idx);
+                leaf_test(s, nd, rays, idx, m, &r, out, tr);
+                tmax = farthest_best(&r, n);
             } else if (rt__bvh_descend(node + 1, packet_enter(&nodes[node + 1], &p, tmax),
                                        nd->index, packet_enter(&nodes[nd->index], &p, tmax),
                                        stack, &sp, &node)) {

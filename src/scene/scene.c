@@ -3,6 +3,7 @@
 #include <string.h>
 #include "scene/scene.h"
 #include "shapes/sphere.h"
+#include "shapes/plane.h"
 
 static int is_black(rt_color c) { return !(c.r > 0 || c.g > 0 || c.b > 0); }
 
@@ -440,6 +441,19 @@ void rt__closest_test(const rt_object *o, const rt_ray *ray, rt__trace *tr, rt__
             c->hit.is_entering = t0 > 0;
             c->hit.surface = 0;
             c->hit.normal = rt_ray_at(&g, t);
+            c->object = o;
+            c->is_boolean = 0;
+        }
+    } else if (o->kind == RT_SHAPE_PLANE) {
+        /* a scene's floor meets every ray: its time alone, as for spheres */
+        rt_ray g = rt__object_generic_ray(o, ray);
+        double t;
+        tr->stats.shape_tests[RT_SHAPE_PLANE]++;
+        if (rt__plane_time(&g, &t) && t < c->hit.t) {
+            c->hit.t = t;
+            c->hit.is_entering = g.dir.z < 0;
+            c->hit.surface = 0;
+            c->hit.normal = rt_vec3_make(0, 0, 1);
             c->object = o;
             c->is_boolean = 0;
         }

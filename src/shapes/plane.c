@@ -1,18 +1,14 @@
 /* The generic plane z = 0 and its two bounded pieces: the square
  * |x|, |y| <= 1 and the unit disk x² + y² <= 1. */
 #include "rt/shapes.h"
+#include "shapes/plane.h"
 
 /* Which part of the plane z = 0 a routine keeps. */
 enum plane_part { PART_PLANE, PART_SQUARE, PART_DISK };
 
-/*
- * t = −Sz / cz is one correctly rounded division: exact to half an ulp for
- * any |c| and any far origin.  A ray parallel to the plane (cz = 0, whether
- * or not it lies in it) and a ray starting on it (t = 0) give no hit; no
- * tolerance is used.  The hit point has z set to exactly 0; the
- * square/disk test is made on that point (boundary included), so a reported
- * point always satisfies it.
- */
+/* The time from rt__plane_time.  The hit point has z set to exactly 0; the
+ * square/disk test is made on that point (boundary included), so a
+ * reported point always satisfies it. */
 static int plane_part_hit(enum plane_part part, const rt_ray *ray,
                           rt_hitinfo hits[RT_PLANE_MAX_HITS])
 {
@@ -20,10 +16,7 @@ static int plane_part_hit(enum plane_part part, const rt_ray *ray,
     double t;
     rt_vec3 p;
 
-    if (!rt_vec3_is_finite(S) || !rt_vec3_is_finite(c) || c.z == 0)
-        return 0;
-    t = -S.z / c.z;
-    if (!(t > 0) || !isfinite(t))
+    if (!rt__plane_time(ray, &t))
         return 0;
     p = rt_vec3_make(S.x + c.x * t, S.y + c.y * t, 0.0);
     if (part == PART_SQUARE && !(fabs(p.x) <= 1 && fabs(p.y) <= 1))
