@@ -25,6 +25,15 @@ add_compile_options(-Wall -Wextra -Wpedantic)
 if(RT_WERROR)
   add_compile_options(-Werror)
 endif()
+# Contraction (a·b + c fused into one fma where the target has one) can
+# round two copies of one formula differently: the scalar hit routines and
+# the vectorized packet filters that must agree with them bit for bit
+# (src/core/vector.h).  Off for every compiler (gcc's ISO mode already is).
+include(CheckCCompilerFlag)
+check_c_compiler_flag(-ffp-contract=off RT_HAVE_FP_CONTRACT_OFF)
+if(RT_HAVE_FP_CONTRACT_OFF)
+  add_compile_options(-ffp-contract=off)
+endif()
 if(RT_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)

@@ -136,6 +136,18 @@ static long long render_tile(const job *j, int k, float *scratch, rt__trace *tr)
                                                      by * B + 0.5 * B);
             rt__shade_packet(j->scene, rays, n, c, tr);
             i = 0;
+            if (B == 1) {           /* a block is a pixel inside the tile */
+                for (by = qy; by < qy + P && by <= by1; by++) {
+                    float *p = t.base + ((size_t)(by - y0) * (size_t)t.stride +
+                                         (size_t)(qx - x0)) * 3;
+                    for (bx = qx; bx < qx + P && bx <= bx1; bx++, p += 3, i++) {
+                        p[0] = (float)c[i].r;
+                        p[1] = (float)c[i].g;
+                        p[2] = (float)c[i].b;
+                    }
+                }
+                continue;
+            }
             for (by = qy; by < qy + P && by <= by1; by++)
                 for (bx = qx; bx < qx + P && bx <= bx1; bx++)
                     fill_block(&t, B, bx, by, x0, y0, x1, y1, c[i++]);

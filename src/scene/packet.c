@@ -18,6 +18,7 @@
 #include "scene/scene.h"
 #include "shapes/sphere.h"
 #include "shapes/plane.h"
+#include "core/vector.h"
 
 typedef struct packet {
     double o_near[3], o_far[3];    /* the start coordinate giving the least
@@ -116,19 +117,18 @@ static double farthest_best(const packet_rays *r, int n)
     return m;
 }
 
-/* The rays of the packet that enter leaf nd by their own slab tests
- * (rt__bvh_enter over [0, best]: the same operations, with the face order
- * common to the packet): their indices in idx, increasing; returns how
- * many. */
-static int leaf_enter(const rt__bvh_node *nd, const packet *p, const packet_rays *r, int n,
-                      int *idx)
+/* gap[i] >= 0 exactly when ray i's own slab test of the box with near
+ * faces fn and far faces ff meets it (rt__bvh_enter over [0, best]: the
+ * same operations, with the face order common to the packet).  t0 is
+ * never NaN nor below 0, t1 never NaN: t1 − t0 >= 0 exactly when
+ * t0 <= t1 and t0 < inf, rt__bvh_enter's "met" (a difference of finite
+ * doubles keeps its sign; inf − inf is NaN). */
+static RT_VECTOR_CLONES void leaf_gaps(const double fn[3], const double ff[3],
+                                       const packet_rays *r, int n, double *gap)
 {
-    const float *f = nd->lo;
-    const double nx = f[p->near[0]], ny = f[p->near[1]], nz = f[p->near[2]];
-    const double fx = f[p->far[0]], fy = f[p->far[1]], fz = f[p->far[2]];
-    double gap[RT_PACKET_MAX];
-    int i, m = 0;
-    for (i = 0; i < n; i++) {       /* selects, not branches: vectorized */
+    const double nx = fn[0], ny = fn[1], nz = fn[2], fx = ff[0], fy = ff[1], fz = ff[2];
+    int i;
+    for (i = 0; i < n; i++) {       /* selects, not branches */
         double t0 = 0, t1 = r->best[i], tn, tf;
         tn = (nx - r->o[0][i]) * r->inv[0][i];
         tf = (fx - r->o[0][i]) * r->inv[0][i] * RT_BVH_SLAB_SLACK;
@@ -142,16 +142,54 @@ static int leaf_enter(const rt__bvh_node *nd, const packet *p, const packet_rays
         tf = (fz - r->o[2][i]) * r->inv[2][i] * RT_BVH_SLAB_SLACK;
         t0 = tn > t0 ? tn : t0;
         t1 = tf < t1 ? tf : t1;
-        /* t0 is never NaN nor below 0, t1 never NaN: t1 − t0 >= 0 exactly
-         * when t0 <= t1 and t0 < inf, rt__bvh_enter's "met" (a difference of
-         * finite doubles keeps its sign; inf − inf is NaN) */
         gap[i] = t1 - t0;
     }
+}
+
+/* The rays of the packet that enter leaf nd by their own slab tests: their
+ * indices in idx, increasing; returns how many. */
+static int leaf_enter(const rt__bvh_node *nd, const packet *p, const packet_rays *r, int n,
+                      int *idx)
+{
+    const float *f = nd->lo;
+    double fn[3], ff[3], gap[RT_PACKET_MAX];
+    int i, m = 0;
+    for (i = 0; i < 3; i++) {
+        fn[i] = f[p->near[i]];
+        ff[i] = f[p->far[i]];
+    }
+    leaf_gaps(fn, ff, r, n, gap);
     for (i = 0; i < n; i++) {
         idx[m] = i;
         m += gap[i] >= 0;
     }
     return m;
+}
+
+/* The packet's rays in o's generic coordinates, formed as
+ * rt__object_generic_ray forms them. */
+static RT_VECTOR_CLONES void generic_rays(const rt_object *o, const packet_rays *r, int n,
+                                          double gs[3][RT_PACKET_MAX],
+                                          double gc[3][RT_PACKET_MAX])
+{
+    int i, a;
+    if (o->general) {
+        const rt_mat4 *m = &o->x.affine->inv;
+        for (a = 0; a < 3; a++)
+            for (i = 0; i < n; i++) {   /* rt_mat4_transform_point, _dir */
+                gs[a][i] = m->m[a][0] * r->o[0][i] + m->m[a][1] * r->o[1][i] +
+                           m->m[a][2] * r->o[2][i] + m->m[a][3];
+                gc[a][i] = m->m[a][0] * r->d[0][i] + m->m[a][1] * r->d[1][i] +
+                           m->m[a][2] * r->d[2][i];
+            }
+    } else {
+        const double k = o->x.sim.inv_s;
+        for (a = 0; a < 3; a++)
+            for (i = 0; i < n; i++) {
+                gs[a][i] = (r->o[a][i] - o->x.sim.t[a]) * k;
+                gc[a][i] = r->d[a][i] * k;
+            }
+    }
 }
 
 /* The closest-hit tests of the loose objects (unbounded: every ray meets
@@ -165,7 +203,7 @@ static void loose_test(const rt_scene *s, const rt_ray *rays, int n, const packe
     const double *const sp[3] = { gs[0], gs[1], gs[2] };
     const double *const cp[3] = { gc[0], gc[1], gc[2] };
     size_t k;
-    int i, a;
+    int i;
     for (k = 0; k < s->loose_count; k++) {
         const rt_object *o = s->loose[k];
         if (o->kind != RT_SHAPE_PLANE) {
@@ -173,23 +211,7 @@ static void loose_test(const rt_scene *s, const rt_ray *rays, int n, const packe
                 rt__closest_test(o, &rays[i], tr, &out[i]);
             continue;
         }
-        if (o->general) {
-            const rt_mat4 *m = &o->x.affine->inv;
-            for (a = 0; a < 3; a++)
-                for (i = 0; i < n; i++) {   /* rt_mat4_transform_point, _dir */
-                    gs[a][i] = m->m[a][0] * r->o[0][i] + m->m[a][1] * r->o[1][i] +
-                               m->m[a][2] * r->o[2][i] + m->m[a][3];
-                    gc[a][i] = m->m[a][0] * r->d[0][i] + m->m[a][1] * r->d[1][i] +
-                               m->m[a][2] * r->d[2][i];
-                }
-        } else {
-            const double kk = o->x.sim.inv_s;
-            for (a = 0; a < 3; a++)
-                for (i = 0; i < n; i++) {
-                    gs[a][i] = (r->o[a][i] - o->x.sim.t[a]) * kk;
-                    gc[a][i] = r->d[a][i] * kk;
-                }
-        }
+        generic_rays(o, r, n, gs, gc);
         rt__plane_times(n, sp, cp, t);
         tr->stats.shape_tests[RT_SHAPE_PLANE] += (uint64_t)n;
         for (i = 0; i < n; i++)
@@ -214,16 +236,16 @@ static void loose_test(const rt_scene *s, const rt_ray *rays, int n, const packe
  * its own test surely misses are first dropped all at once
  * (rt__sphere_sure_misses: the same verdict, bit for bit); the rest are
  * tested one by one.  Every ray meets the leaf's objects in the order one
- * ray alone would. */
-static void leaf_test(const rt_scene *s, const rt__bvh_node *nd, const rt_ray *rays,
+ * ray alone would.  Returns whether some ray's best time changed. */
+static int leaf_test(const rt_scene *s, const rt__bvh_node *nd, const rt_ray *rays,
                       const int *idx, int m, packet_rays *r, rt__closest *out,
                       rt__trace *tr)
 {
     double go[3][RT_PACKET_MAX], gd[3][RT_PACKET_MAX];
     const double *const o[3] = { go[0], go[1], go[2] };
     const double *const d[3] = { gd[0], gd[1], gd[2] };
-    int64_t test[RT_PACKET_MAX];
-    int gathered = 0, j, a;
+    double test[RT_PACKET_MAX];
+    int gathered = 0, changed = 0, j, a;
     uint32_t k;
     for (k = 0; k < nd->count; k++) {
         const rt_object *obj = s->bvh_objects[nd->index + k];
@@ -238,7 +260,7 @@ static void leaf_test(const rt_scene *s, const rt__bvh_node *nd, const rt_ray *r
             }
             rt__sphere_sure_misses(m, o, d, obj->x.sim.t, obj->x.sim.inv_s, test);
             for (j = 0; j < m; j++)
-                if (test[j])
+                if (test[j] != 0)
                     rt__closest_test(obj, &rays[idx[j]], tr, &out[idx[j]]);
             /* a dropped ray was tested too, as the counts say */
             for (j = 0; j < m; j++)
@@ -248,8 +270,11 @@ static void leaf_test(const rt_scene *s, const rt__bvh_node *nd, const rt_ray *r
                 rt__closest_test(obj, &rays[idx[j]], tr, &out[idx[j]]);
         }
     }
-    for (j = 0; j < m; j++)
+    for (j = 0; j < m; j++) {
+        changed |= out[idx[j]].hit.t != r->best[idx[j]];
         r->best[idx[j]] = out[idx[j]].hit.t;
+    }
+    return changed;
 }
 
 void rt__scene_closest_packet(const rt_scene *s, const rt_ray *rays, int n, rt__closest *out,
@@ -300,8 +325,8 @@ void rt__scene_closest_packet(const rt_scene *s, const rt_ray *rays, int n, rt__
             const rt__bvh_node *nd = &nodes[node];
             if (nd->count > 0) {
                 int m = leaf_enter(nd, &p, &r, n, idx);
-                leaf_test(s, nd, rays, idx, m, &r, out, tr);
-                tmax = farthest_best(&r, n);
+                if (leaf_test(s, nd, rays, idx, m, &r, out, tr))
+                    tmax = farthest_best(&r, n);
             } else if (rt__bvh_descend(node + 1, packet_enter(&nodes[node + 1], &p, tmax),
                                        nd->index, packet_enter(&nodes[nd->index], &p, tmax),
                                        stack, &sp, &node)) {

@@ -3,6 +3,7 @@
 #include "rt/shapes.h"
 #include "shapes/sphere.h"
 #include "shapes/direction_scale.h"
+#include "core/vector.h"
 
 /* The rare cases (degenerate or out-of-range direction, overflow, the exact
  * centre-tangent point) go to one out-of-line routine, and directions with a
@@ -298,8 +299,9 @@ int rt__sphere_roots(const rt_ray *ray, double *t0_out, double *t1_out)
     return st;
 }
 
-void rt__sphere_sure_misses(int n, const double *const o[3], const double *const d[3],
-                            const double t[3], double k, int64_t *test)
+RT_VECTOR_CLONES void rt__sphere_sure_misses(int n, const double *const o[3],
+                                             const double *const d[3], const double t[3],
+                                             double k, double *test)
 {
     const double *ox = o[0], *oy = o[1], *oz = o[2], *dx = d[0], *dy = d[1], *dz = d[2];
     const double tx = t[0], ty = t[1], tz = t[2];
@@ -309,21 +311,22 @@ void rt__sphere_sure_misses(int n, const double *const o[3], const double *const
          * operation (rt_vec3_dot, rt_vec3_cross); it returns 0 exactly when
          * a is in range, no component of c is 0, the l-form band is not
          * entered and disc is negative but not −∞.  Each condition is a
-         * select, not a branch, so that the loop vectorizes. */
+         * select of doubles, not a branch (gcc 12 vectorizes these only
+         * when the selected values are doubles too). */
         double sx = (ox[i] - tx) * k, sy = (oy[i] - ty) * k, sz = (oz[i] - tz) * k;
         double cx = dx[i] * k, cy = dy[i] * k, cz = dz[i] * k;
         double a = cx * cx + cy * cy + cz * cz;
         double wx = sy * cz - sz * cy, wy = sz * cx - sx * cz, wz = sx * cy - sy * cx;
         double disc = a - (wx * wx + wy * wy + wz * wz);
-        int64_t keep = 0;
-        keep = a >= RT_DIR_NORM2_MIN ? keep : -1;
-        keep = a <= RT_DIR_NORM2_MAX ? keep : -1;
-        keep = cx != 0 ? keep : -1;
-        keep = cy != 0 ? keep : -1;
-        keep = cz != 0 ? keep : -1;
-        keep = disc < 0 ? keep : -1;
-        keep = fabs(disc) >= RT_SPHERE_CROSS_BAND * a ? keep : -1;
-        keep = disc != -HUGE_VAL ? keep : -1;
+        double keep = 0;
+        keep = a >= RT_DIR_NORM2_MIN ? keep : 1;
+        keep = a <= RT_DIR_NORM2_MAX ? keep : 1;
+        keep = cx != 0 ? keep : 1;
+        keep = cy != 0 ? keep : 1;
+        keep = cz != 0 ? keep : 1;
+        keep = disc < 0 ? keep : 1;
+        keep = fabs(disc) >= RT_SPHERE_CROSS_BAND * a ? keep : 1;
+        keep = disc != -HUGE_VAL ? keep : 1;
         test[i] = keep;
     }
 }

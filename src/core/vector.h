@@ -1,0 +1,25 @@
+/* Loops over the rays of a packet that the compiler vectorizes.
+ *
+ * Such a loop repeats, lane by lane, the operations of a scalar routine so
+ * that its verdicts are the scalar routine's bit for bit (IEEE arithmetic
+ * is the same in every lane; contraction into fma is turned off for the
+ * whole library in CMakeLists.txt, since it could fuse the two copies of a
+ * formula differently).  Baseline x86-64 has only 2 doubles per vector
+ * register: where the toolchain can pick a version at load time (GNU ifunc:
+ * gcc or clang on x86-64 Linux), RT_VECTOR_CLONES also builds AVX2 and
+ * AVX-512 copies of the function and the CPU's best one is called.  The
+ * results are the same on every CPU: only the width changes. */
+#ifndef RT_CORE_VECTOR_H
+#define RT_CORE_VECTOR_H
+
+#if defined(__has_attribute)
+#  if __has_attribute(target_clones) && defined(__x86_64__) && defined(__linux__) && \
+      !defined(RT_NO_VECTOR_CLONES)
+#    define RT_VECTOR_CLONES __attribute__((target_clones("avx512f", "avx2", "default")))
+#  endif
+#endif
+#ifndef RT_VECTOR_CLONES
+#  define RT_VECTOR_CLONES
+#endif
+
+#endif
