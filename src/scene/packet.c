@@ -192,6 +192,21 @@ static RT_VECTOR_CLONES void generic_rays(const rt_object *o, const packet_rays 
     }
 }
 
+/* The vector loops of the shapes, built in this file's copies for each
+ * vector width (src/core/vector.h). */
+static RT_VECTOR_CLONES void sphere_sure_misses(int n, const double *const o[3],
+                                                const double *const d[3], const double t[3],
+                                                double k, double *test)
+{
+    rt__sphere_sure_misses(n, o, d, t, k, test);
+}
+
+static RT_VECTOR_CLONES void plane_times(int n, const double *const s[3],
+                                         const double *const c[3], double *t)
+{
+    rt__plane_times(n, s, c, t);
+}
+
 /* The closest-hit tests of the loose objects (unbounded: every ray meets
  * them), each ray in the order one ray alone would test them.  A plane (a
  * scene's floor) is tested for all rays at once: the generic rays formed
@@ -212,7 +227,7 @@ static void loose_test(const rt_scene *s, const rt_ray *rays, int n, const packe
             continue;
         }
         generic_rays(o, r, n, gs, gc);
-        rt__plane_times(n, sp, cp, t);
+        plane_times(n, sp, cp, t);
         tr->stats.shape_tests[RT_SHAPE_PLANE] += (uint64_t)n;
         for (i = 0; i < n; i++)
             if (t[i] < out[i].hit.t) {      /* false for NaN: no hit */
@@ -258,7 +273,7 @@ static int leaf_test(const rt_scene *s, const rt__bvh_node *nd, const rt_ray *ra
                     }
                 gathered = 1;
             }
-            rt__sphere_sure_misses(m, o, d, obj->x.sim.t, obj->x.sim.inv_s, test);
+            sphere_sure_misses(m, o, d, obj->x.sim.t, obj->x.sim.inv_s, test);
             for (j = 0; j < m; j++)
                 if (test[j] != 0)
                     rt__closest_test(obj, &rays[idx[j]], tr, &out[idx[j]]);

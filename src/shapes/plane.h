@@ -4,7 +4,6 @@
 #include <float.h>
 #include <math.h>
 #include "rt/ray.h"
-#include "core/alloc.h"
 
 /* When the generic ray S + c·t meets z = 0: t = −Sz / cz, one correctly
  * rounded division, exact to half an ulp for any |c| and any far origin.
@@ -27,10 +26,36 @@ static inline int rt__plane_time(const rt_ray *g, double *t)
 /* rt__plane_time for n generic rays given by components (x, y, z of start
  * and direction: s[0..2][i], c[0..2][i]): t[i] = the time, or NaN for no
  * hit.  The same operations and verdicts, as selects the compiler can
- * vectorize (src/core/vector.h); a lane without a hit divides 0 by 1, so
+ * vectorize (its caller is built for vectors, src/core/vector.h); a lane without a hit divides 0 by 1, so
  * for finite rays no floating-point flag is raised that rt__plane_time
  * would not raise (for a NaN component the vector compares may raise
  * "invalid"). */
-RT_INTERNAL void rt__plane_times(int n, const double *const s[3], const double *const c[3],
-                                 double *t);
+static inline void rt__plane_times(int n, const double *const s[3], const double *const c[3],
+                                   double *t)
+{
+    int i;
+    for (i = 0; i < n; i++) {
+        /* isfinite(x) is |x| <= DBL_MAX */
+        double m = fabs(s[0][i]), u, num, den;
+        m = fabs(s[1][i]) > m ? fabs(s[1][i]) : m;
+        m = fabs(s[2][i]) > m ? fabs(s[2][i]) : m;
+        m = fabs(c[0][i]) > m ? fabs(c[0][i]) : m;
+        m = fabs(c[1][i]) > m ? fabs(c[1][i]) : m;
+        m = fabs(c[2][i]) > m ? fabs(c[2][i]) : m;
+        m = s[0][i] == s[0][i] ? m : INFINITY;      /* NaN: not finite */
+        m = s[1][i] == s[1][i] ? m : INFINITY;
+        m = s[2][i] == s[2][i] ? m : INFINITY;
+        m = c[0][i] == c[0][i] ? m : INFINITY;
+        m = c[1][i] == c[1][i] ? m : INFINITY;
+        m = c[2][i] == c[2][i] ? m : INFINITY;
+        den = c[2][i] != 0 ? c[2][i] : 1.0;
+        den = m <= DBL_MAX ? den : 1.0;
+        num = c[2][i] != 0 ? -s[2][i] : 0.0;
+        num = m <= DBL_MAX ? num : 0.0;
+        u = num / den;
+        u = u > 0 ? u : NAN;
+        u = fabs(u) <= DBL_MAX ? u : NAN;
+        t[i] = u;
+    }
+}
 #endif
