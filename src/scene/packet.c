@@ -354,17 +354,65 @@ void rt__scene_closest_packet(const rt_scene *s, const rt_ray *rays, int n, rt__
         found[i] = out[i].object != NULL;
 }
 
+/* A shadow packet's leaf: the feelers still active that enter it (their
+ * best time is 1, a blocked one's −inf, so leaf_enter drops it) test its
+ * objects, each feeler in the order one feeler alone would, a sphere's sure
+ * misses dropped first for all of them at once (as in leaf_test).  Returns
+ * how many feelers the leaf blocked. */
+static int shadow_leaf(const rt_scene *s, const rt__bvh_node *nd, const packet *p,
+                       const rt_ray *rays, const rt_object *const *skip, int n,
+                       packet_rays *r, rt__trace *tr, rt_color *keep, int *blocked)
+{
+    double go[3][RT_PACKET_MAX], gd[3][RT_PACKET_MAX], test[RT_PACKET_MAX];
+    const double *const o[3] = { go[0], go[1], go[2] };
+    const double *const d[3] = { gd[0], gd[1], gd[2] };
+    int idx[RT_PACKET_MAX];
+    int m = leaf_enter(nd, p, r, n, idx), gathered = 0, newly = 0, j, a;
+    uint32_t k;
+    for (k = 0; k < nd->count && newly < m; k++) {
+        const rt_object *obj = s->bvh_objects[nd->index + k];
+        int filtered = obj->kind == RT_SHAPE_SPHERE && !obj->general && obj->casts_shadow &&
+                       m >= RT_PACKET_FILTER_MIN;
+        if (filtered) {
+            if (!gathered) {
+                for (j = 0; j < m; j++)
+                    for (a = 0; a < 3; a++) {
+                        go[a][j] = r->o[a][idx[j]];
+                        gd[a][j] = r->d[a][idx[j]];
+                    }
+                gathered = 1;
+            }
+            sphere_sure_misses(m, o, d, obj->x.sim.t, obj->x.sim.inv_s, test);
+        }
+        for (j = 0; j < m; j++) {
+            int i = idx[j];
+            if (blocked[i] || obj == (skip ? skip[i] : NULL))
+                continue;
+            if (filtered && test[j] == 0) {
+                tr->stats.shape_tests[RT_SHAPE_SPHERE]++;   /* tested, as counted */
+                continue;
+            }
+            if (rt__shadow_test(s, obj, &rays[i], tr, &keep[i])) {
+                blocked[i] = 1;
+                r->best[i] = -INFINITY;
+                newly++;
+            }
+        }
+    }
+    return newly;
+}
+
 void rt__scene_shadow_packet(const rt_scene *s, const rt_ray *rays,
                              const rt_object *const *skip, int n, rt__trace *tr,
                              rt_color *light, int *blocked)
 {
     rt__bvh_ray br[RT_PACKET_MAX];
     rt_color keep[RT_PACKET_MAX];
-    int active[RT_PACKET_MAX];
+    packet_rays r;
     packet p;
     const rt__bvh_node *nodes = s->bvh.nodes;
     uint32_t stack[RT_BVH_MAX_DEPTH];
-    int sp = 0, i, left = 0;
+    int sp = 0, i, a, left = 0;
     uint32_t node = 0;
 
     if (n < 2 || n > RT_PACKET_MAX || s->bvh.node_count == 0) {
@@ -388,8 +436,15 @@ void rt__scene_shadow_packet(const rt_scene *s, const rt_ray *rays,
         for (k = 0; k < s->loose_count && !blocked[i]; k++)
             if (s->loose[k] != sk && rt__shadow_test(s, s->loose[k], &rays[i], tr, &keep[i]))
                 blocked[i] = 1;
-        active[i] = !blocked[i];
-        left += active[i];
+        left += !blocked[i];
+        r.best[i] = blocked[i] ? -INFINITY : 1.0;
+        for (a = 0; a < 3; a++) {
+            r.o[a][i] = br[i].o[a];
+            r.inv[a][i] = br[i].inv[a];
+        }
+        r.d[0][i] = rays[i].dir.x;
+        r.d[1][i] = rays[i].dir.y;
+        r.d[2][i] = rays[i].dir.z;
     }
     /* depth first, left child first: every feeler meets its leaves in the
      * order one feeler alone would, so filtered light is the same product */
@@ -397,21 +452,7 @@ void rt__scene_shadow_packet(const rt_scene *s, const rt_ray *rays,
         const rt__bvh_node *nd = &nodes[node];
         if (packet_enter(nd, &p, 1.0) < INFINITY) {
             if (nd->count > 0) {
-                for (i = 0; i < n; i++) {
-                    uint32_t k;
-                    if (!active[i] || rt__bvh_enter(nd, &br[i], 1.0) == INFINITY)
-                        continue;
-                    for (k = 0; k < nd->count; k++) {
-                        const rt_object *o = s->bvh_objects[nd->index + k];
-                        if (o != (skip ? skip[i] : NULL) &&
-                            rt__shadow_test(s, o, &rays[i], tr, &keep[i])) {
-                            blocked[i] = 1;
-                            active[i] = 0;
-                            left--;
-                            break;
-                        }
-                    }
-                }
+                left -= shadow_leaf(s, nd, &p, rays, skip, n, &r, tr, keep, blocked);
             } else {
                 stack[sp++] = nd->index;
                 node = node + 1;
