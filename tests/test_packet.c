@@ -4,6 +4,8 @@
 #include "random_scene.h"
 #include "scene/scene.h"
 #include "scene/trace.h"
+#include "shapes/sphere.h"
+#include "shapes/plane.h"
 
 static rt_scene *random_scene(int n)
 {
@@ -167,12 +169,189 @@ static void shadow_packets_match_one_feeler_at_a_time_bit_for_bit(void **state)
     rt_scene_destroy(s);
 }
 
+/* The packet leaf's sphere filter may drop a ray only when the sphere's own
+ * routine reports no hit for it, and must drop most of the clear misses
+ * (else it filters nothing).  Rays near tangency (impact parameter
+ * 1 ± 10^-k), with zero direction components, and under similarities of
+ * every scale. */
+static void sphere_filter_drops_only_misses(void **state)
+{
+    enum { N = 64 };
+    double o[3][N], d[3][N], test[N];
+    const double *const op[3] = { o[0], o[1], o[2] };
+    const double *const dp[3] = { d[0], d[1], d[2] };
+    long misses = 0, dropped = 0, clear = 0, clear_dropped = 0, round;
+    int is_clear[N];
+    (void)state;
+    for (round = 0; round < 4000; round++) {
+        double scale = pow(10.0, uniform(-6, 6));
+        double t[3], k = 1.0 / scale;
+        int i, a;
+        for (a = 0; a < 3; a++)
+            t[a] = uniform(-10, 10);
+        for (i = 0; i < N; i++) {
+            /* a direction, and a start at impact parameter b from the
+             * centre along a normal to it, backed off along the ray */
+            double dir[3], nrm[3], dd = 0, dn = 0, b;
+            int kk = 1 + (int)(round + i) % 15;
+            for (a = 0; a < 3; a++) {
+                dir[a] = uniform(-1, 1) * uniform(1e-3, 1e3);
+                nrm[a] = uniform(-1, 1);
+            }
+            if (i % 7 == 0)
+                dir[i % 3] = 0;               /* the axis path must keep them */
+            for (a = 0; a < 3; a++) dd += dir[a] * dir[a];
+            for (a = 0; a < 3; a++) dn += dir[a] * nrm[a];
+            for (a = 0; a < 3; a++) nrm[a] -= dir[a] * dn / dd;
+            dn = sqrt(nrm[0] * nrm[0] + nrm[1] * nrm[1] + nrm[2] * nrm[2]);
+            b = i % 3 == 0 ? uniform(0, 3) : 1 + (i % 2 ? 1 : -1) * pow(10.0, -kk);
+            is_clear[i] = i % 7 != 0 && b > 1.3;
+            for (a = 0; a < 3; a++) {
+                o[a][i] = t[a] + scale * (nrm[a] / dn * b - 5 * dir[a] / sqrt(dd));
+                d[a][i] = dir[a];
+            }
+        }
+        rt__sphere_sure_misses(N, op, dp, t, k, test);
+        for (i = 0; i < N; i++) {
+            rt_ray g = rt_ray_make(rt_vec3_make((o[0][i] - t[0]) * k, (o[1][i] - t[1]) * k,
+                                                (o[2][i] - t[2]) * k),
+                                   rt_vec3_scale(rt_vec3_make(d[0][i], d[1][i], d[2][i]), k));
+            double t0, t1;
+            int hit = rt__sphere_roots(&g, &t0, &t1);
+            assert_true(test[i] == 0 || test[i] == 1);
+            if (hit && test[i] == 0)
+                fail_msg("round %ld ray %d: dropped, but the sphere is hit at %.17g", round, i, t0);
+            misses += !hit;
+            dropped += test[i] == 0;
+            clear += is_clear[i];
+            clear_dropped += is_clear[i] && test[i] == 0;
+        }
+    }
+    /* every clear miss (impact parameter over 1.3, no zero component:
+     * |disc| >= 0.69 a, far outside the l-form band) is dropped */
+    assert_true(misses > 50000);
+    assert_true(clear > 20000);
+    assert_int_equal(clear_dropped, clear);
+    assert_true(dropped >= clear);
+}
+
+/* The packet's plane times are rt__plane_time's, bit for bit, including
+ * parallel rays, rays starting on the plane, and non-finite input. */
+static void plane_times_match_one_ray_at_a_time(void **state)
+{
+    enum { N = 64 };
+    static const double odd[] = { 0.0, -0.0, 1e-310, 1e300, -1e300, INFINITY, -INFINITY, NAN };
+    double s[3][N], c[3][N], t[N];
+    const double *const sp[3] = { s[0], s[1], s[2] };
+    const double *const cp[3] = { c[0], c[1], c[2] };
+    long hits = 0, round;
+    (void)state;
+    for (round = 0; round < 2000; round++) {
+        int i, a;
+        for (i = 0; i < N; i++)
+            for (a = 0; a < 3; a++) {
+                s[a][i] = uniform(-1, 1) * pow(10.0, uniform(-8, 8));
+                c[a][i] = uniform(-1, 1) * pow(10.0, uniform(-8, 8));
+                if ((round + i + a) % 11 == 0)
+                    s[a][i] = odd[(size_t)(round + i) % 8];
+                if ((round + 3 * i + a) % 13 == 0)
+                    c[a][i] = odd[(size_t)(round + 2 * i) % 8];
+            }
+        rt__plane_times(N, sp, cp, t);
+        for (i = 0; i < N; i++) {
+            rt_ray g = rt_ray_make(rt_vec3_make(s[0][i], s[1][i], s[2][i]),
+                                   rt_vec3_make(c[0][i], c[1][i], c[2][i]));
+            double want;
+            if (rt__plane_time(&g, &want)) {
+                assert_true(t[i] == want);
+                hits++;
+            } else {
+                assert_true(isnan(t[i]));
+            }
+        }
+    }
+    assert_true(hits > 20000);
+}
+
+/* Spheres placed by similarities (the leaves' vector filter), a rotated and
+ * a translated floor (the loose planes' vector times, general and
+ * similarity CTM): camera-like packets and feelers, against one ray at a
+ * time. */
+static void packets_over_similar_spheres_and_floors_match_one_by_one(void **state)
+{
+    rt_scene *s = NULL;
+    rt_material glass;
+    long hits = 0;
+    int i, k;
+    (void)state;
+    rt_material_init(&glass);
+    glass.transparency = rt_color_make(0.9, 0.8, 0.7);
+    assert_int_equal(rt_scene_create(&s), RT_OK);
+    for (i = 0; i < 2000; i++) {
+        rt_object *o = NULL;
+        rt_mat4 t = rt_mat4_translate(rt_vec3_make(uniform(-20, 20), uniform(-20, 20),
+                                                   uniform(-20, 20)));
+        double r = uniform(0.05, 1.5);
+        rt_mat4 sc = rt_mat4_scale(rt_vec3_make(r, r, r)), m = rt_mat4_mul(&t, &sc);
+        assert_int_equal(rt_object_create_sphere(&o), RT_OK);
+        assert_int_equal(rt_object_set_transform(o, &m), RT_OK);
+        if (i % 5 == 0)
+            assert_int_equal(rt_object_set_material(o, &glass), RT_OK);
+        assert_int_equal(rt_scene_add_object(s, o), RT_OK);
+    }
+    for (i = 0; i < 2; i++) {
+        rt_object *p = NULL;
+        rt_mat4 down = rt_mat4_translate(rt_vec3_make(0, 0, -25));
+        rt_mat4 tilt = rt_mat4_rotate(rt_vec3_make(1, 0.3, 0), 1.2), m = rt_mat4_mul(&tilt, &down);
+        assert_int_equal(rt_object_create_plane(&p), RT_OK);
+        assert_int_equal(rt_object_set_transform(p, i == 0 ? &down : &m), RT_OK);
+        assert_int_equal(rt_scene_add_object(s, p), RT_OK);
+    }
+    assert_int_equal(rt_scene_commit(s), RT_OK);
+    for (k = 0; k < 2000; k++) {
+        rt_ray rays[RT_PACKET_MAX];
+        const rt_object *skip[RT_PACKET_MAX];
+        rt_color got[RT_PACKET_MAX];
+        int blocked[RT_PACKET_MAX], n = RT_PACKET_MAX - k % 8;
+        rt__trace tr;
+        rt_vec3 start = rt_vec3_make(uniform(-60, 60), uniform(-60, 60), uniform(-60, 60));
+        rt_vec3 dir = rt_vec3_sub(rt_vec3_make(uniform(-5, 5), uniform(-5, 5), uniform(-5, 5)),
+                                  start);
+        make_packet(rays, n, start, rt_vec3_scale(dir, 1.0 / 60), k % 2 ? 1e-3 : 0.02);
+        check_packet(s, rays, n, &hits);
+        /* feelers from near one point toward a light */
+        for (i = 0; i < n; i++) {
+            rt_vec3 o = rt_vec3_make(start.x * 0.2 + uniform(-0.05, 0.05),
+                                     start.y * 0.2 + uniform(-0.05, 0.05),
+                                     start.z * 0.2 + uniform(-0.05, 0.05));
+            rays[i] = rt_ray_make(o, rt_vec3_sub(start, o));
+            skip[i] = i % 3 == 0 ? s->bvh_objects[(size_t)(k + i) % (s->object_count - 2)] : NULL;
+            got[i] = rt_color_make(1, 1, 1);
+        }
+        rt__trace_init(&tr);
+        rt__scene_shadow_packet(s, rays, skip, n, &tr, got, blocked);
+        for (i = 0; i < n; i++) {
+            rt_color want = rt_color_make(1, 1, 1);
+            int b = rt__scene_shadow_skip(s, &rays[i], skip[i], &tr, &want);
+            assert_int_equal(blocked[i], b);
+            if (!b)
+                assert_true(got[i].r == want.r && got[i].g == want.g && got[i].b == want.b);
+        }
+        rt__trace_release(&tr);
+    }
+    assert_true(hits > 20000);
+    rt_scene_destroy(s);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(packets_find_the_hits_of_one_by_one_traversal),
         cmocka_unit_test(packets_with_axis_aligned_or_diverging_rays_fall_back_exactly),
         cmocka_unit_test(shadow_packets_match_one_feeler_at_a_time_bit_for_bit),
+        cmocka_unit_test(sphere_filter_drops_only_misses),
+        cmocka_unit_test(plane_times_match_one_ray_at_a_time),
+        cmocka_unit_test(packets_over_similar_spheres_and_floors_match_one_by_one),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
