@@ -12,6 +12,17 @@
 #ifndef RT_CORE_VECTOR_H
 #define RT_CORE_VECTOR_H
 
+/* ThreadSanitizer instruments the load-time resolver, which then runs
+ * before its runtime is set up and crashes: no copies under TSan. */
+#if defined(__has_feature)
+#  if __has_feature(thread_sanitizer) && !defined(RT_NO_VECTOR_CLONES)
+#    define RT_NO_VECTOR_CLONES
+#  endif
+#endif
+#if defined(__SANITIZE_THREAD__) && !defined(RT_NO_VECTOR_CLONES)
+#  define RT_NO_VECTOR_CLONES
+#endif
+
 #if defined(__has_attribute)
 #  if __has_attribute(target_clones) && defined(__x86_64__) && defined(__linux__) && \
       !defined(RT_NO_VECTOR_CLONES)
