@@ -14,6 +14,7 @@
  * ray would have found is lost, and no tolerance is added.  At a leaf each
  * ray makes its own slab test and its own shape tests, exactly as one ray
  * alone would (a leaf's box lies inside its ancestors'). */
+#include <float.h>
 #include <math.h>
 #include "scene/scene.h"
 #include "shapes/sphere.h"
@@ -45,35 +46,66 @@ static double packet_enter(const rt__bvh_node *n, const packet *p, double tmax)
     return t0 <= t1 ? t0 : INFINITY;
 }
 
-/* Builds the packet of rays[0..n) (prepared in br); 0 when they do not
- * share a direction sign on some axis, or a direction component is too
- * small for a finite reciprocal (then the rays are traced one by one). */
-static int packet_make(packet *p, const rt__bvh_ray *br, int n)
+/* A packet's rays as arrays, for the loops the compiler vectorizes:
+ * starts, directions, reciprocals (rt__bvh_ray_init's) and each ray's best
+ * time so far (closest hit: a copy of its out[i].hit.t; feelers: 1, or −inf
+ * once blocked). */
+typedef struct packet_rays {
+    double o[3][RT_PACKET_MAX], d[3][RT_PACKET_MAX], inv[3][RT_PACKET_MAX];
+    double best[RT_PACKET_MAX];
+} packet_rays;
+
+/* rays[0..n) into r: the reciprocals as rt__bvh_ray_init forms them (a
+ * component below DBL_MIN gives ±inf by its sign bit). */
+static void packet_rays_fill(packet_rays *r, const rt_ray *rays, int n)
 {
-    double o_lo[3], o_hi[3];
+    int i, a;
+    for (i = 0; i < n; i++) {
+        r->o[0][i] = rays[i].start.x;
+        r->o[1][i] = rays[i].start.y;
+        r->o[2][i] = rays[i].start.z;
+        r->d[0][i] = rays[i].dir.x;
+        r->d[1][i] = rays[i].dir.y;
+        r->d[2][i] = rays[i].dir.z;
+    }
+    /* (gcc 12 will not vectorize this: it sinks the division into the
+     * branches of the select) */
+    for (a = 0; a < 3; a++)
+        for (i = 0; i < n; i++) {
+            double d = r->d[a][i];
+            r->inv[a][i] = fabs(d) >= DBL_MIN ? 1.0 / d : copysign(INFINITY, d);
+        }
+}
+
+/* Builds the packet of the n rays in r; 0 when they do not share a
+ * direction sign on some axis, or a direction component is too small for a
+ * finite reciprocal (then the rays are traced one by one).  A reciprocal is
+ * never NaN, so the signs agree exactly when the least and the greatest
+ * agree, and all are finite when those two are. */
+static int packet_make(packet *p, const packet_rays *r, int n)
+{
     int i, a;
     for (a = 0; a < 3; a++) {
-        p->near[a] = br[0].near[a];
-        p->far[a] = br[0].far[a];
-        p->inv_lo[a] = p->inv_hi[a] = br[0].inv[a];
-        o_lo[a] = o_hi[a] = br[0].o[a];
-    }
-    for (i = 0; i < n; i++)
-        for (a = 0; a < 3; a++) {
-            double v = br[i].inv[a], o = br[i].o[a];
-            if (br[i].near[a] != p->near[a] || !isfinite(v))
-                return 0;
-            if (v < p->inv_lo[a]) p->inv_lo[a] = v;
-            if (v > p->inv_hi[a]) p->inv_hi[a] = v;
-            if (o < o_lo[a]) o_lo[a] = o;
-            if (o > o_hi[a]) o_hi[a] = o;
+        const double *inv = r->inv[a], *o = r->o[a];
+        double lo = inv[0], hi = inv[0], olo = o[0], ohi = o[0];
+        int pos;
+        for (i = 1; i < n; i++) {
+            lo = inv[i] < lo ? inv[i] : lo;
+            hi = inv[i] > hi ? inv[i] : hi;
+            olo = o[i] < olo ? o[i] : olo;       /* a NaN start is ignored */
+            ohi = o[i] > ohi ? o[i] : ohi;
         }
-    for (a = 0; a < 3; a++) {
+        if ((lo < 0) != (hi < 0) || !(fabs(lo) <= DBL_MAX && fabs(hi) <= DBL_MAX))
+            return 0;
+        p->near[a] = lo < 0 ? 3 + a : a;         /* as rt__bvh_ray_init */
+        p->far[a] = lo < 0 ? a : 3 + a;
+        p->inv_lo[a] = lo;
+        p->inv_hi[a] = hi;
         /* f − o is least at the greatest o: with inv > 0 that gives the
          * least tn and (at the least o) the greatest tf; inv < 0 swaps */
-        int pos = p->inv_lo[a] > 0;
-        p->o_near[a] = pos ? o_hi[a] : o_lo[a];
-        p->o_far[a] = pos ? o_lo[a] : o_hi[a];
+        pos = lo > 0;
+        p->o_near[a] = pos ? ohi : olo;
+        p->o_far[a] = pos ? olo : ohi;
     }
     return 1;
 }
@@ -99,14 +131,6 @@ static int packet_is_tight(const packet *p)
     }
     return 1;
 }
-
-/* The closest-hit packet's rays as arrays, for leaf loops the compiler can
- * vectorize: starts, directions, reciprocals (rt__bvh_ray's) and each
- * ray's best time so far (a copy of its out[i].hit.t). */
-typedef struct packet_rays {
-    double o[3][RT_PACKET_MAX], d[3][RT_PACKET_MAX], inv[3][RT_PACKET_MAX];
-    double best[RT_PACKET_MAX];
-} packet_rays;
 
 static double farthest_best(const packet_rays *r, int n)
 {
@@ -295,13 +319,12 @@ static int leaf_test(const rt_scene *s, const rt__bvh_node *nd, const rt_ray *ra
 void rt__scene_closest_packet(const rt_scene *s, const rt_ray *rays, int n, rt__closest *out,
                               int *found, rt__trace *tr)
 {
-    rt__bvh_ray br[RT_PACKET_MAX];
     packet_rays r;
     int idx[RT_PACKET_MAX];
     packet p;
     const rt__bvh_node *nodes = s->bvh.nodes;
     rt__bvh_wait stack[RT_BVH_MAX_DEPTH];
-    int sp = 0, i, a;
+    int sp = 0, i;
     uint32_t node = 0;
     double tmax;
 
@@ -310,9 +333,8 @@ void rt__scene_closest_packet(const rt_scene *s, const rt_ray *rays, int n, rt__
             found[i] = rt__scene_closest_deferred(s, &rays[i], &out[i], tr);
         return;
     }
-    for (i = 0; i < n; i++)
-        rt__bvh_ray_init(&br[i], rays[i].start, rays[i].dir);
-    if (!packet_make(&p, br, n)) {
+    packet_rays_fill(&r, rays, n);
+    if (!packet_make(&p, &r, n)) {
         for (i = 0; i < n; i++)
             found[i] = rt__scene_closest_deferred(s, &rays[i], &out[i], tr);
         return;
@@ -321,13 +343,6 @@ void rt__scene_closest_packet(const rt_scene *s, const rt_ray *rays, int n, rt__
         out[i].hit.t = INFINITY;
         out[i].object = NULL;
         out[i].is_boolean = 0;
-        for (a = 0; a < 3; a++) {
-            r.o[a][i] = br[i].o[a];
-            r.inv[a][i] = br[i].inv[a];
-        }
-        r.d[0][i] = rays[i].dir.x;
-        r.d[1][i] = rays[i].dir.y;
-        r.d[2][i] = rays[i].dir.z;
     }
     loose_test(s, rays, n, &r, out, tr);
     for (i = 0; i < n; i++)
@@ -406,13 +421,12 @@ void rt__scene_shadow_packet(const rt_scene *s, const rt_ray *rays,
                              const rt_object *const *skip, int n, rt__trace *tr,
                              rt_color *light, int *blocked)
 {
-    rt__bvh_ray br[RT_PACKET_MAX];
     rt_color keep[RT_PACKET_MAX];
     packet_rays r;
     packet p;
     const rt__bvh_node *nodes = s->bvh.nodes;
     uint32_t stack[RT_BVH_MAX_DEPTH];
-    int sp = 0, i, a, left = 0;
+    int sp = 0, i, left = 0;
     uint32_t node = 0;
 
     if (n < 2 || n > RT_PACKET_MAX || s->bvh.node_count == 0) {
@@ -420,9 +434,8 @@ void rt__scene_shadow_packet(const rt_scene *s, const rt_ray *rays,
             blocked[i] = rt__scene_shadow_skip(s, &rays[i], skip ? skip[i] : NULL, tr, &light[i]);
         return;
     }
-    for (i = 0; i < n; i++)
-        rt__bvh_ray_init(&br[i], rays[i].start, rays[i].dir);
-    if (!packet_make(&p, br, n) || !packet_is_tight(&p)) {
+    packet_rays_fill(&r, rays, n);
+    if (!packet_make(&p, &r, n) || !packet_is_tight(&p)) {
         for (i = 0; i < n; i++)
             blocked[i] = rt__scene_shadow_skip(s, &rays[i], skip ? skip[i] : NULL, tr, &light[i]);
         return;
@@ -438,13 +451,6 @@ void rt__scene_shadow_packet(const rt_scene *s, const rt_ray *rays,
                 blocked[i] = 1;
         left += !blocked[i];
         r.best[i] = blocked[i] ? -INFINITY : 1.0;
-        for (a = 0; a < 3; a++) {
-            r.o[a][i] = br[i].o[a];
-            r.inv[a][i] = br[i].inv[a];
-        }
-        r.d[0][i] = rays[i].dir.x;
-        r.d[1][i] = rays[i].dir.y;
-        r.d[2][i] = rays[i].dir.z;
     }
     /* depth first, left child first: every feeler meets its leaves in the
      * order one feeler alone would, so filtered light is the same product */

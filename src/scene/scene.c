@@ -583,6 +583,18 @@ int rt__shadow_test(const rt_scene *s, const rt_object *o, const rt_ray *ray, rt
             if (is_black(*keep))
                 return 1;
         }
+    } else if (o->kind == RT_SHAPE_PLANE) {
+        /* a floor meets most feelers' lines: its time alone */
+        rt_ray g = rt__object_generic_ray(o, ray);
+        double t;
+        tr->stats.shape_tests[RT_SHAPE_PLANE]++;
+        if (!rt__plane_time(&g, &t) || !(t < 1))
+            return 0;
+        if (!s->has_transparency)
+            return 1;
+        *keep = rt_color_mul(*keep, crossing(o));
+        if (is_black(*keep))
+            return 1;
     } else {
         rt_hitinfo hits[RT_MAX_SHAPE_HITS];
         rt_ray g = rt__object_generic_ray(o, ray);
