@@ -29,10 +29,16 @@ endif()
 # round two copies of one formula differently: the scalar hit routines and
 # the vectorized packet filters that must agree with them bit for bit
 # (src/core/vector.h).  Off for every compiler (gcc's ISO mode already is).
+# errno from libm is never read: without it a square root is one
+# instruction, which lets those loops vectorize (values are unchanged).
 include(CheckCCompilerFlag)
 check_c_compiler_flag(-ffp-contract=off RT_HAVE_FP_CONTRACT_OFF)
 if(RT_HAVE_FP_CONTRACT_OFF)
   add_compile_options(-ffp-contract=off)
+endif()
+check_c_compiler_flag(-fno-math-errno RT_HAVE_NO_MATH_ERRNO)
+if(RT_HAVE_NO_MATH_ERRNO)
+  add_compile_options(-fno-math-errno)
 endif()
 if(RT_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)

@@ -225,6 +225,13 @@ static RT_VECTOR_CLONES void sphere_sure_misses(int n, const double *const o[3],
     rt__sphere_sure_misses(n, o, d, t, k, test);
 }
 
+static RT_VECTOR_CLONES void sphere_roots(int n, const double *const o[3],
+                                          const double *const d[3], const double t[3],
+                                          double k, double *state, double *t0, double *t1)
+{
+    rt__sphere_packet_roots(n, o, d, t, k, state, t0, t1);
+}
+
 static RT_VECTOR_CLONES void plane_times(int n, const double *const s[3],
                                          const double *const c[3], double *t)
 {
@@ -283,7 +290,7 @@ static int leaf_test(const rt_scene *s, const rt__bvh_node *nd, const rt_ray *ra
     double go[3][RT_PACKET_MAX], gd[3][RT_PACKET_MAX];
     const double *const o[3] = { go[0], go[1], go[2] };
     const double *const d[3] = { gd[0], gd[1], gd[2] };
-    double test[RT_PACKET_MAX];
+    double state[RT_PACKET_MAX], t0[RT_PACKET_MAX], t1[RT_PACKET_MAX];
     int gathered = 0, changed = 0, j, a;
     uint32_t k;
     for (k = 0; k < nd->count; k++) {
@@ -297,13 +304,27 @@ static int leaf_test(const rt_scene *s, const rt__bvh_node *nd, const rt_ray *ra
                     }
                 gathered = 1;
             }
-            sphere_sure_misses(m, o, d, obj->x.sim.t, obj->x.sim.inv_s, test);
-            for (j = 0; j < m; j++)
-                if (test[j] != 0)
-                    rt__closest_test(obj, &rays[idx[j]], tr, &out[idx[j]]);
-            /* a dropped ray was tested too, as the counts say */
-            for (j = 0; j < m; j++)
-                tr->stats.shape_tests[RT_SHAPE_SPHERE] += test[j] == 0;
+            sphere_roots(m, o, d, obj->x.sim.t, obj->x.sim.inv_s, state, t0, t1);
+            for (j = 0; j < m; j++) {
+                int i = idx[j];
+                double t;
+                if (state[j] == 2) {       /* rt__sphere_roots' other paths */
+                    rt__closest_test(obj, &rays[i], tr, &out[i]);
+                    continue;
+                }
+                /* what rt__closest_test does with the roots */
+                tr->stats.shape_tests[RT_SHAPE_SPHERE]++;
+                t = t0[j] > 0 ? t0[j] : t1[j];
+                if (state[j] == 1 && t > 0 && t < out[i].hit.t) {
+                    rt_ray g = rt__object_generic_ray(obj, &rays[i]);
+                    out[i].hit.t = t;
+                    out[i].hit.is_entering = t0[j] > 0;
+                    out[i].hit.surface = 0;
+                    out[i].hit.normal = rt_ray_at(&g, t);
+                    out[i].object = obj;
+                    out[i].is_boolean = 0;
+                }
+            }
         } else {
             for (j = 0; j < m; j++)
                 rt__closest_test(obj, &rays[idx[j]], tr, &out[idx[j]]);

@@ -19,11 +19,6 @@
 #  define RT_SPHERE_INLINE inline
 #endif
 
-/* Below this, |S|² − 1 has cancelled at least one bit (S within a factor
- * √(3/2) of the surface: secondary rays, a close camera); it is then
- * recomputed accurately (norm2_minus_one_accurate). */
-#define RT_SPHERE_NEAR_SURFACE 0.5
-
 /* S·S − 1 to a few ulps of the result even when S lies near the sphere and
  * the difference cancels.  Each component is split (Veltkamp) into a 26-bit
  * hi, whose square is exact and summed with TwoSum, and a low part whose

@@ -37,6 +37,11 @@ RT_INTERNAL int rt__sphere_roots(const rt_ray *ray, double *t0, double *t1);
  * does not (scale 4.1, far 4.2 ulps, as with no band at all). */
 #define RT_SPHERE_CROSS_BAND 0.0625
 
+/* Below this, |S|² − 1 has cancelled at least one bit (S within a factor
+ * √(3/2) of the surface: secondary rays, a close camera); it is then
+ * recomputed accurately (norm2_minus_one_accurate in sphere.c). */
+#define RT_SPHERE_NEAR_SURFACE 0.5
+
 /* For n rays given as arrays (start o[axis][i], direction d[axis][i]) and a
  * sphere placed by a similarity (generic ray ((o − t)·k, d·k), formed as
  * rt__object_generic_ray forms it): test[i] = 0 for every ray that
@@ -74,6 +79,60 @@ static inline void rt__sphere_sure_misses(int n, const double *const o[3],
         keep = fabs(disc) >= RT_SPHERE_CROSS_BAND * a ? keep : 1;
         keep = disc != -HUGE_VAL ? keep : 1;
         test[i] = keep;
+    }
+}
+/* The roots of the packet's rays (given as for rt__sphere_sure_misses) by
+ * the operations of rt__sphere_roots' common path, lane by lane:
+ * state[i] = 0 for a miss, 1 for roots t0[i] <= t1[i] (the very doubles
+ * rt__sphere_roots gives), 2 where rt__sphere_roots takes another path (a
+ * zero direction component, the l-form band, S near the surface, overflow):
+ * those rays need rt__sphere_roots itself.  Every lane takes the square
+ * root and the divisions, as selects must (a miss's lane raises "invalid";
+ * rt makes no promise about floating-point flags).  The outputs are
+ * restrict: with three of them gcc 12 exceeds its alias checks. */
+static inline void rt__sphere_packet_roots(int n, const double *const o[3],
+                                           const double *const d[3], const double t[3],
+                                           double k, double *restrict state,
+                                           double *restrict t0, double *restrict t1)
+{
+    const double *ox = o[0], *oy = o[1], *oz = o[2], *dx = d[0], *dy = d[1], *dz = d[2];
+    const double tx = t[0], ty = t[1], tz = t[2];
+    int i;
+    for (i = 0; i < n; i++) {
+        /* sphere_roots_fast, operation by operation */
+        double sx = (ox[i] - tx) * k, sy = (oy[i] - ty) * k, sz = (oz[i] - tz) * k;
+        double cx = dx[i] * k, cy = dy[i] * k, cz = dz[i] * k;
+        double a = cx * cx + cy * cy + cz * cz;
+        double wx = sy * cz - sz * cy, wy = sz * cx - sx * cz, wz = sx * cy - sy * cx;
+        double disc = a - (wx * wx + wy * wy + wz * wz);
+        double b = -(sx * cx + sy * cy + sz * cz);
+        double cc = (sx * sx + sy * sy + sz * sz) - 1.0;
+        double st = 1, ms, fb, q, u, v, lo, hi, lo2;
+        st = a >= RT_DIR_NORM2_MIN ? st : 2;
+        st = a <= RT_DIR_NORM2_MAX ? st : 2;
+        st = cx != 0 ? st : 2;
+        st = cy != 0 ? st : 2;
+        st = cz != 0 ? st : 2;
+        st = fabs(disc) < RT_SPHERE_CROSS_BAND * a ? 2 : st;
+        st = disc == -HUGE_VAL ? 2 : st;
+        ms = disc >= 0 ? st : 0;                   /* the miss exit */
+        st = st == 1 ? ms : st;
+        ms = cc <= DBL_MAX ? st : 2;
+        ms = fabs(cc) < RT_SPHERE_NEAR_SURFACE ? 2 : ms;
+        st = st == 1 ? ms : st;
+        fb = fabs(b);
+        q = fb + sqrt(disc);
+        ms = q == 0 ? 2 : st;
+        st = st == 1 ? ms : st;
+        u = cc / q;
+        v = q / a;
+        lo = b < 0 ? -v : u;                       /* by the sign of b */
+        hi = b < 0 ? -u : v;
+        lo2 = lo > hi ? hi : lo;                   /* only by rounding at tangency */
+        hi = lo > hi ? lo : hi;
+        state[i] = st;
+        t0[i] = lo2;
+        t1[i] = hi;
     }
 }
 #endif
