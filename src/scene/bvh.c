@@ -17,6 +17,9 @@
  * depend on the input, never on the number of threads: the tree is the same
  * for any thread count (and without threads).  Worker threads never
  * allocate: every buffer is made by the calling thread beforehand. */
+#if defined(__linux__)
+#  define _DEFAULT_SOURCE 1   /* madvise and MADV_HUGEPAGE */
+#endif
 #ifdef RT_HAVE_THREADS
 #  define _POSIX_C_SOURCE 200809L
 #  include <pthread.h>
@@ -24,6 +27,9 @@
 #endif
 #include <float.h>
 #include <string.h>
+#if defined(__linux__)
+#  include <sys/mman.h>
+#endif
 #include "scene/bvh.h"
 
 #define BINS 16
@@ -65,11 +71,7 @@
 /* What the builder moves around: the box (already rounded outward to the
  * floats the nodes store), the caller's index and the item's cost.  The
  * centre is recomputed from the box where needed. */
-typedef struct prim {
-    float lo[3], hi[3];
-    uint32_t id;
-    float cost;
-} prim;
+typedef rt__bvh_prim prim;
 
 typedef struct box3 { float lo[3], hi[3]; } box3;
 
@@ -489,6 +491,7 @@ typedef struct task {
     box3 box, cbox;
     int depth;
     double traverse;         /* the SAH cost of a node visit                  */
+    size_t slice;            /* where its nodes go in the scratch array       */
     rt__bvh_node *nodes;     /* its slice of the scratch array (2n - 1 fit)   */
     size_t node_count;       /* local indices; leaves index the prims          */
 } task;
@@ -703,16 +706,16 @@ typedef struct chunk {
     bins B;
     box3 box, cbox, lc, rc;  /* setup: bounds; partition: children's centres  */
     size_t left;             /* items that went left                           */
+    int unit;                /* setup: all its costs are 1                     */
 } chunk;
 
 typedef struct builder {
-    const rt_box *boxes;
-    const float *costs;
     size_t n;
+    int unit;                /* every cost is 1: the bins count, not add      */
     double traverse;         /* the SAH cost of a node visit                   */
     prim *prims, *spare;     /* spare: scratch prims (aliases the node scratch) */
-    rt__bvh_node *scratch;   /* 2n nodes: the tasks' slices                     */
-    uint32_t *items;
+    rt__bvh_node *scratch;   /* 2n + top nodes: the tasks' slices, and then
+                                the final array, compacted in place         */
     top_node *top;
     size_t top_count, top_capacity;
     task *tasks;
@@ -738,17 +741,12 @@ static void setup_job(void *arg, size_t c)
     builder *b = (builder *)arg;
     chunk *ch = &b->chunks[c];
     size_t i, start = c * CHUNK_PRIMS, end = start + chunk_len(b, c);
+    int unit = 1;
     box_empty(&ch->box);
     box_empty(&ch->cbox);
-    for (i = start; i < end; i++) {
-        prim *p = &b->prims[i];
-        const rt_box *x = &b->boxes[i];
-        p->lo[0] = round_down(x->lo.x); p->hi[0] = round_up(x->hi.x);
-        p->lo[1] = round_down(x->lo.y); p->hi[1] = round_up(x->hi.y);
-        p->lo[2] = round_down(x->lo.z); p->hi[2] = round_up(x->hi.z);
-        p->id = (uint32_t)i;
-        p->cost = b->costs ? b->costs[i] : 1.0f;
-    }
+    for (i = start; i < end; i++)
+        unit &= b->prims[i].cost == 1.0f;
+    ch->unit = unit;
     bounds_of(b->prims + start, end - start, &ch->box, &ch->cbox);
 }
 
@@ -758,7 +756,7 @@ static void bin_job(void *arg, size_t c)
     chunk *ch = &b->chunks[c];
     bins_empty(&ch->B);
     bins_add(&ch->B, b->prims + b->first + c * CHUNK_PRIMS, chunk_len(b, c), &b->cbox, b->scale,
-             b->costs == NULL);
+             b->unit);
 }
 
 static void partition_job(void *arg, size_t c)
@@ -798,17 +796,9 @@ static void task_job(void *arg, size_t j)
 {
     builder *b = (builder *)arg;
     task *t = &b->tasks[b->order[j]];
-    t->nodes = b->scratch + 2 * t->first;
+    t->nodes = b->scratch + t->slice;
     t->node_count = 0;
-    build_subtree(t, b->prims, t->first, t->n, &t->box, &t->cbox, t->depth, b->costs == NULL);
-}
-
-static void items_job(void *arg, size_t c)
-{
-    builder *b = (builder *)arg;
-    size_t i, start = c * CHUNK_PRIMS, end = start + chunk_len(b, c);
-    for (i = start; i < end; i++)
-        b->items[i] = b->prims[i].id;
+    build_subtree(t, b->prims, t->first, t->n, &t->box, &t->cbox, t->depth, b->unit);
 }
 
 static double traverse_cost(size_t n)
@@ -859,6 +849,11 @@ static int build_top(builder *b, size_t first, size_t n, const box3 *box, const 
         t->box = *box;
         t->cbox = *cbox;
         t->depth = depth;
+        /* (2 first + its top index: no slice overlaps the next, and each
+         * starts at or after its place in the final array, which is the
+         * number of top nodes before it (at most id) plus the nodes of the
+         * tasks before it (at most 2 first): compacted in place in order) */
+        t->slice = 2 * first + id;
         t->traverse = b->traverse;
         t->node_count = 0;
         b->top[id].task = b->task_count++;
@@ -871,7 +866,7 @@ static int build_top(builder *b, size_t first, size_t n, const box3 *box, const 
     pool_run(&b->pool, bin_job, b, nc);
     for (c = 1; c < nc; c++)
         bins_merge(&b->chunks[0].B, &b->chunks[c].B);
-    bins_costs(&b->chunks[0].B, b->costs == NULL);
+    bins_costs(&b->chunks[0].B, b->unit);
     choose_split(&b->chunks[0].B, box, n, depth, b->traverse, &b->s);
     box_empty(&lc);
     box_empty(&rc);
@@ -906,7 +901,6 @@ static int build_top(builder *b, size_t first, size_t n, const box3 *box, const 
 
 static void free_builder(builder *b)
 {
-    rt__free(b->prims);
     rt__free(b->scratch);
     rt__free(b->top);
     rt__free(b->tasks);
@@ -927,8 +921,33 @@ static void order_tasks(builder *b)
     }
 }
 
-rt_status rt__bvh_build_threads(rt__bvh *bvh, const rt_box *boxes, const float *costs,
-                                size_t n, int threads)
+void rt__bvh_prim_set(rt__bvh_prim *p, const rt_box *box, uint32_t id, float cost)
+{
+    p->lo[0] = round_down(box->lo.x); p->hi[0] = round_up(box->hi.x);
+    p->lo[1] = round_down(box->lo.y); p->hi[1] = round_up(box->hi.y);
+    p->lo[2] = round_down(box->lo.z); p->hi[2] = round_up(box->hi.z);
+    p->id = id;
+    p->cost = cost;
+}
+
+void *rt__bvh_alloc_large(size_t count, size_t size)
+{
+    void *p = rt__realloc_array(NULL, count, size);
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+    /* only whole huge pages inside the block; the advice changes no byte
+     * of it (and a refusal changes nothing but the speed) */
+    if (p != NULL) {
+        const uintptr_t H = (uintptr_t)2 << 20;
+        uintptr_t lo = ((uintptr_t)p + H - 1) & ~(H - 1);
+        uintptr_t hi = ((uintptr_t)p + count * size) & ~(H - 1);
+        if (hi > lo)
+            (void)madvise((void *)lo, hi - lo, MADV_HUGEPAGE);
+    }
+#endif
+    return p;
+}
+
+rt_status rt__bvh_build_prims(rt__bvh *bvh, rt__bvh_prim *prims, size_t n, int threads)
 {
     builder b;
     box3 box, cbox;
@@ -940,21 +959,17 @@ rt_status rt__bvh_build_threads(rt__bvh *bvh, const rt_box *boxes, const float *
     if (n > UINT32_MAX / 2)
         return RT_ERR_OUT_OF_MEMORY;
     memset(&b, 0, sizeof b);
-    b.boxes = boxes;
-    b.costs = costs;
     b.n = n;
     b.traverse = traverse_cost(n);
     b.pool.threads = 1;
-    b.prims = rt__realloc_array(NULL, n, sizeof *b.prims);
-    b.scratch = rt__realloc_array(NULL, 2 * n, sizeof *b.scratch);
+    b.prims = prims;
+    b.scratch = rt__bvh_alloc_large(2 * n, sizeof *b.scratch);
     b.chunks = rt__realloc_array(NULL, chunks_of(n), sizeof *b.chunks);
-    bvh->items = rt__realloc_array(NULL, n, sizeof *bvh->items);
-    if (b.prims == NULL || b.scratch == NULL || b.chunks == NULL || bvh->items == NULL)
+    if (b.scratch == NULL || b.chunks == NULL)
         goto fail;
     /* (prim and node are both 32 bytes of floats and integers: the scratch
      * nodes hold the top's spare prims until the tasks run) */
     b.spare = (prim *)(void *)b.scratch;
-    b.items = bvh->items;
     if (n > TASK_PRIMS)
         pool_start(&b.pool, threads);
     b.first = 0;
@@ -962,33 +977,33 @@ rt_status rt__bvh_build_threads(rt__bvh *bvh, const rt_box *boxes, const float *
     pool_run(&b.pool, setup_job, &b, chunks_of(n));
     box_empty(&box);
     box_empty(&cbox);
+    b.unit = 1;
     for (c = 0; c < chunks_of(n); c++) {
         box_grow(&box, b.chunks[c].box.lo, b.chunks[c].box.hi);
         box_grow(&cbox, b.chunks[c].cbox.lo, b.chunks[c].cbox.hi);
+        b.unit &= b.chunks[c].unit;
     }
     if (!build_top(&b, 0, n, &box, &cbox, 0))
         goto fail;
     b.order = rt__realloc_array(NULL, b.task_count, sizeof *b.order);
-    if (b.order == NULL)
+    /* (the slices reach 2n + top_count: see build_top) */
+    out = rt__realloc_array(b.scratch, 2 * n + b.top_count, sizeof *out);
+    if (out != NULL)
+        b.scratch = out;
+    if (b.order == NULL || out == NULL)
         goto fail;
     order_tasks(&b);
     pool_run(&b.pool, task_job, &b, b.task_count);
-    b.first = 0;
-    b.count = n;
-    pool_run(&b.pool, items_job, &b, chunks_of(n));
     pool_stop(&b.pool);
 
-    /* the final array, depth first: top nodes and the tasks' slices */
+    /* the final array, depth first: top nodes and the tasks' slices, moved
+     * down in place (in this order each lands at or before its slice and
+     * after everything placed so far) */
     total = 0;
     for (i = 0; i < b.top_count; i++) {
         b.top[i].at = total;
         total += b.top[i].task == NO_TASK ? 1 : b.tasks[b.top[i].task].node_count;
     }
-    rt__free(b.prims);
-    b.prims = NULL;
-    out = rt__realloc_array(NULL, total, sizeof *out);
-    if (out == NULL)
-        goto fail;
     for (i = 0; i < b.top_count; i++) {
         const top_node *t = &b.top[i];
         if (t->task == NO_TASK) {
@@ -998,12 +1013,16 @@ rt_status rt__bvh_build_threads(rt__bvh *bvh, const rt_box *boxes, const float *
             const task *k = &b.tasks[t->task];
             rt__bvh_node *o = out + t->at;
             size_t j;
-            memcpy(o, k->nodes, k->node_count * sizeof *o);
+            memmove(o, out + k->slice, k->node_count * sizeof *o);
             for (j = 0; j < k->node_count; j++)
                 if (o[j].count == 0)
                     o[j].index += (uint32_t)t->at;
         }
     }
+    out = rt__realloc_array(b.scratch, total, sizeof *out);
+    if (out == NULL)
+        goto fail;
+    b.scratch = NULL;
     free_builder(&b);
     bvh->nodes = out;
     bvh->node_count = total;
@@ -1012,9 +1031,41 @@ rt_status rt__bvh_build_threads(rt__bvh *bvh, const rt_box *boxes, const float *
 fail:
     pool_stop(&b.pool);
     free_builder(&b);
-    rt__free(bvh->items);
     memset(bvh, 0, sizeof *bvh);
     return RT_ERR_OUT_OF_MEMORY;
+}
+
+rt_status rt__bvh_build_threads(rt__bvh *bvh, const rt_box *boxes, const float *costs,
+                                size_t n, int threads)
+{
+    prim *p;
+    uint32_t *items;
+    rt_status st;
+    size_t i;
+    memset(bvh, 0, sizeof *bvh);
+    if (n == 0)
+        return RT_OK;
+    if (n > UINT32_MAX / 2)
+        return RT_ERR_OUT_OF_MEMORY;
+    p = rt__bvh_alloc_large(n, sizeof *p);
+    items = rt__realloc_array(NULL, n, sizeof *items);
+    if (p == NULL || items == NULL) {
+        rt__free(p);
+        rt__free(items);
+        return RT_ERR_OUT_OF_MEMORY;
+    }
+    for (i = 0; i < n; i++)
+        rt__bvh_prim_set(&p[i], &boxes[i], (uint32_t)i, costs ? costs[i] : 1.0f);
+    st = rt__bvh_build_prims(bvh, p, n, threads);
+    if (st == RT_OK) {
+        for (i = 0; i < n; i++)
+            items[i] = p[i].id;
+        bvh->items = items;
+    } else {
+        rt__free(items);
+    }
+    rt__free(p);
+    return st;
 }
 
 rt_status rt__bvh_build(rt__bvh *bvh, const rt_box *boxes, const float *costs, size_t n)

@@ -28,15 +28,38 @@ typedef struct rt__bvh {
 /* Most items in a leaf. */
 #define RT_BVH_MAX_LEAF 8
 
-/* Builds over boxes[0..n), on one thread per online core (when built with
- * threads).  costs[i] is the cost of testing item i relative to a sphere
- * test (positive; NULL: all 1).  The tree does not depend on the number of
- * threads.  On failure (out of memory) *bvh is empty. */
+/* An item to build over: its box rounded outward to floats (what the nodes
+ * store), the caller's id for it and the cost of testing it relative to a
+ * sphere test (positive). */
+typedef struct rt__bvh_prim {
+    float lo[3], hi[3];
+    uint32_t id;
+    float cost;
+} rt__bvh_prim;
+
+/* *p for `box` (rounded outward; infinite sides stay infinite). */
+RT_INTERNAL void rt__bvh_prim_set(rt__bvh_prim *p, const rt_box *box, uint32_t id, float cost);
+
+/* Builds over prims[0..n) (n <= UINT32_MAX / 2), on at most `threads`
+ * threads (0: one per online core; without threads: one).  The prims are
+ * left in leaf order: the leaves' item indices index that order (no items
+ * array is made: bvh->items is NULL).  The tree does not depend on the
+ * number of threads.  On failure (out of memory) *bvh is empty and the
+ * prims are in some order. */
+RT_INTERNAL rt_status rt__bvh_build_prims(rt__bvh *bvh, rt__bvh_prim *prims, size_t n,
+                                          int threads);
+/* The same over boxes[0..n): costs[i] is the cost of item i (NULL: all
+ * 1), and bvh->items holds the box indices in leaf order. */
 RT_INTERNAL rt_status rt__bvh_build(rt__bvh *bvh, const rt_box *boxes, const float *costs,
                                     size_t n);
 /* The same on at most `threads` threads (0: one per online core). */
 RT_INTERNAL rt_status rt__bvh_build_threads(rt__bvh *bvh, const rt_box *boxes, const float *costs,
                                             size_t n, int threads);
+/* rt__realloc_array(NULL, count, size) for the builder's big arrays: where
+ * the system has transparent huge pages, the block is advised onto them
+ * (a first touch of a 4 KiB page costs ~12 us on the benchmark machine, a
+ * 2 MiB page about as much: 64 MiB touched in 0.23 s against 0.004 s). */
+RT_INTERNAL void *rt__bvh_alloc_large(size_t count, size_t size);
 RT_INTERNAL void rt__bvh_release(rt__bvh *bvh);
 /* A leaf-less node holding `box` rounded outward (infinite sides stay
  * infinite), for a single slab test with rt__bvh_enter. */

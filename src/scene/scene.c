@@ -199,70 +199,6 @@ static float test_cost(const rt_object *o)
     }
 }
 
-/* Splits the objects into the BVH's and the loose ones and reorders the
- * scene's one object array to match: BVH leaf order first, then the loose
- * objects in the order they were added (both queries walk it in that
- * order, and no second array is kept).  On failure the scene is as before. */
-static rt_status build_acceleration(rt_scene *s)
-{
-    size_t n = s->object_count, i, nb = 0, nl = 0;
-    rt_box *boxes = rt__realloc_array(NULL, n ? n : 1, sizeof *boxes);
-    rt_object **bounded = rt__realloc_array(NULL, n ? n : 1, sizeof *bounded);
-    rt_object **ordered = rt__realloc_array(NULL, n ? n : 1, sizeof *ordered);
-    unsigned char *in_bvh = rt__realloc_array(NULL, n ? n : 1, 1);
-    float *costs = rt__realloc_array(NULL, n ? n : 1, sizeof *costs);
-    rt__bvh bvh;
-    rt_status st = RT_OK;
-    memset(&bvh, 0, sizeof bvh);
-    if (boxes == NULL || bounded == NULL || ordered == NULL || in_bvh == NULL ||
-        costs == NULL) {
-        st = RT_ERR_OUT_OF_MEMORY;
-        goto done;
-    }
-    for (i = 0; i < n; i++) {
-        rt_box b = rt__object_parent_bounds(s->objects[i]);
-        in_bvh[i] = (unsigned char)is_bounded(&b);
-        if (in_bvh[i]) {
-            boxes[nb] = b;
-            bounded[nb++] = s->objects[i];
-        }
-    }
-    if (nb < RT_BVH_MIN_OBJECTS) {
-        nb = 0;                 /* the plain loop over every object */
-    } else {
-        for (i = 0; i < nb; i++)
-            costs[i] = test_cost(bounded[i]);
-        st = rt__bvh_build_threads(&bvh, boxes, costs, nb, s->build_threads);
-        if (st != RT_OK)
-            goto done;
-        for (i = 0; i < nb; i++)
-            ordered[i] = bounded[bvh.items[i]];
-        /* the leaves index the object array directly from here on */
-        rt__free(bvh.items);
-        bvh.items = NULL;
-    }
-    for (i = 0, nl = nb; i < n; i++)
-        if (nb == 0 || !in_bvh[i])
-            ordered[nl++] = s->objects[i];
-    rt__free(s->objects);
-    s->objects = ordered;
-    s->object_capacity = n ? n : 1;
-    s->bvh = bvh;
-    s->bvh_objects = (const rt_object **)ordered;
-    s->loose = (const rt_object **)ordered + nb;
-    s->loose_count = n - nb;
-    ordered = NULL;
-    memset(&bvh, 0, sizeof bvh);
-done:
-    rt__bvh_release(&bvh);
-    rt__free(boxes);
-    rt__free((void *)bounded);
-    rt__free((void *)ordered);
-    rt__free(in_bvh);
-    rt__free(costs);
-    return st;
-}
-
 /* Each leaf's world_cond: the condition numbers multiplied down its chain. */
 static void set_world_cond(rt_object *o, double parent)
 {
@@ -314,38 +250,70 @@ static int material_eq(const rt_material *a, const rt_material *b)
            a->ior == b->ior && (a->fresnel != 0) == (b->fresnel != 0);
 }
 
+/* A set of the distinct material blocks met so far: open addressing, grown
+ * as it fills (a scene has few distinct materials, and a table sized for
+ * every object would be 16 MiB cleared at 10^6 objects). */
 typedef struct material_set {
-    rt__material_ref **slot;   /* open addressing, power-of-two size */
-    size_t mask;
+    rt__material_ref **slot;   /* power-of-two size */
+    size_t mask, count;
 } material_set;
 
-static size_t count_objects(const rt_object *o)
+/* Doubles the set (0 when out of memory). */
+static int set_grow(material_set *set)
 {
-    return o->kind == RT_SHAPE_BOOLEAN
-               ? 1 + count_objects(o->u.csg->a) + count_objects(o->u.csg->b) : 1;
+    size_t size = 2 * (set->mask + 1), i;
+    rt__material_ref **slot = rt__calloc(size, sizeof *slot);
+    if (slot == NULL)
+        return 0;
+    for (i = 0; i <= set->mask; i++)
+        if (set->slot[i] != NULL) {
+            size_t k = (size_t)material_hash(&set->slot[i]->m) & (size - 1);
+            while (slot[k] != NULL)
+                k = (k + 1) & (size - 1);
+            slot[k] = set->slot[i];
+        }
+    rt__free((void *)set->slot);
+    set->slot = slot;
+    set->mask = size - 1;
+    return 1;
 }
 
 /* Points every object with a material equal to an earlier one at that one
  * (shading reads one block per material; duplicates are freed). */
-static void share_materials(material_set *set, rt_object *o)
+static rt_status share_materials(material_set *set, rt_object *o)
 {
     if (o->kind == RT_SHAPE_BOOLEAN) {
-        share_materials(set, o->u.csg->a);
-        share_materials(set, o->u.csg->b);
+        rt_status st = share_materials(set, o->u.csg->a);
+        if (st != RT_OK)
+            return st;
+        st = share_materials(set, o->u.csg->b);
+        if (st != RT_OK)
+            return st;
     }
     if (o->mat != &rt__default_material) {
-        size_t k = (size_t)material_hash(&o->mat->m) & set->mask;
+        uint64_t h = material_hash(&o->mat->m);
+        size_t k = (size_t)h & set->mask;
         while (set->slot[k] != NULL && set->slot[k] != o->mat &&
                !material_eq(&set->slot[k]->m, &o->mat->m))
             k = (k + 1) & set->mask;
         if (set->slot[k] == NULL) {
+            /* at most half full */
+            if (2 * (set->count + 1) > set->mask + 1) {
+                if (!set_grow(set))
+                    return RT_ERR_OUT_OF_MEMORY;
+                k = (size_t)h & set->mask;
+                while (set->slot[k] != NULL)
+                    k = (k + 1) & set->mask;
+            }
             set->slot[k] = o->mat;
+            set->count++;
         } else if (set->slot[k] != o->mat) {
             set->slot[k]->refs++;
             rt__material_release(o->mat);
             o->mat = set->slot[k];
         }
     }
+    return RT_OK;
 }
 
 static rt_status build_light_buffers(rt_scene *s)
@@ -365,42 +333,88 @@ static rt_status build_light_buffers(rt_scene *s)
     return st;
 }
 
+/* Commit in one pass over the objects, in the order they were made (in
+ * memory too: once in BVH order every visit is a cache miss): their
+ * materials merged, their world_cond set, and their bounds turned into
+ * BVH prims (or the object set aside as loose).  Then the BVH build, and
+ * the object array reordered to match: BVH leaf order first, then the
+ * loose objects in the order they were added (both queries walk it in
+ * that order, and no second array is kept).  Merging equal material blocks
+ * changes nothing a failed commit must undo; anything else that fails
+ * leaves the scene as it was. */
 rt_status rt_scene_commit(rt_scene *scene)
 {
-    size_t i, n = 0, size = 16;
+    size_t i, n, nb = 0, nl = 0;
     material_set set;
-    rt_status st;
-    int transparency;
+    rt_status st = RT_OK;
+    rt__bvh_prim *prims;
+    rt_object **ordered;
+    rt__bvh bvh;
+    int transparency = 0;
     if (scene == NULL)
         return RT_ERR_INVALID_ARGUMENT;
     if (scene->committed)
         return RT_OK;
-    for (i = 0; i < scene->object_count; i++)
-        n += count_objects(scene->objects[i]);
-    while (size < 2 * n)
-        size *= 2;
-    set.slot = rt__calloc(size, sizeof *set.slot);
-    if (set.slot == NULL)
-        return RT_ERR_OUT_OF_MEMORY;
-    set.mask = size - 1;
-    /* materials first, while the objects are still in the order they were
-     * made (in memory too): once in BVH order every visit is a cache miss.
-     * Merging equal blocks changes nothing a failed commit must undo. */
-    transparency = 0;
-    for (i = 0; i < scene->object_count; i++) {
+    n = scene->object_count;
+    memset(&bvh, 0, sizeof bvh);
+    set.mask = 63;
+    set.count = 0;
+    set.slot = rt__calloc(set.mask + 1, sizeof *set.slot);
+    prims = rt__bvh_alloc_large(n ? n : 1, sizeof *prims);
+    ordered = rt__bvh_alloc_large(n ? n : 1, sizeof *ordered);
+    if (set.slot == NULL || prims == NULL || ordered == NULL) {
+        st = RT_ERR_OUT_OF_MEMORY;
+        goto done;
+    }
+    /* (the loose objects go to the end of `ordered`, last first) */
+    for (i = 0; i < n; i++) {
         rt_object *o = scene->objects[i];
-        share_materials(&set, o);
+        rt_box b;
+        st = share_materials(&set, o);
+        if (st != RT_OK)
+            goto done;
         set_world_cond(o, 1);
         transparency |= any_transparent(o);
         o->frozen = 1;
+        b = rt__object_parent_bounds(o);
+        if (is_bounded(&b))
+            rt__bvh_prim_set(&prims[nb++], &b, (uint32_t)i, test_cost(o));
+        else
+            ordered[n - 1 - nl++] = o;
     }
-    rt__free(set.slot);
-    st = build_acceleration(scene);
-    if (st == RT_OK) {
-        st = build_light_buffers(scene);
+    if (nb < RT_BVH_MIN_OBJECTS) {
+        nb = 0;                 /* the plain loop over every object */
+        for (i = 0; i < n; i++)
+            ordered[i] = scene->objects[i];
+    } else {
+        st = rt__bvh_build_prims(&bvh, prims, nb, scene->build_threads);
         if (st != RT_OK)
-            rt__bvh_release(&scene->bvh);   /* the next commit builds both */
+            goto done;
+        /* the leaves index the object array directly from here on */
+        for (i = 0; i < nl / 2; i++) {
+            rt_object *t = ordered[nb + i];
+            ordered[nb + i] = ordered[n - 1 - i];
+            ordered[n - 1 - i] = t;
+        }
+        for (i = 0; i < nb; i++)
+            ordered[i] = scene->objects[prims[i].id];
     }
+    /* (only the light buffers can fail from here) */
+    rt__free(scene->objects);
+    scene->objects = ordered;
+    scene->object_capacity = n ? n : 1;
+    scene->bvh = bvh;
+    scene->bvh_objects = (const rt_object **)ordered;
+    scene->loose = (const rt_object **)ordered + nb;
+    scene->loose_count = n - nb;
+    ordered = NULL;
+    st = build_light_buffers(scene);
+    if (st != RT_OK)
+        rt__bvh_release(&scene->bvh);   /* the next commit builds both */
+done:
+    rt__free((void *)set.slot);
+    rt__free(prims);
+    rt__free((void *)ordered);
     if (st != RT_OK) {
         for (i = 0; i < scene->object_count; i++)
             scene->objects[i]->frozen = 0;
