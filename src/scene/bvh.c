@@ -116,16 +116,34 @@ static double box_area(const box3 *b)
     return d[0] * d[1] + d[1] * d[2] + d[2] * d[0];
 }
 
+/* The float next below f (f neither -inf nor NaN): nextafterf(f, -inf),
+ * without the library call (prim_set rounds six sides of every item at
+ * commit: the calls were a sixth of commit's pass over 10^6 objects, perf
+ * 2026-12-14). */
+static float float_below(float f)
+{
+    uint32_t u;
+    memcpy(&u, &f, sizeof u);
+    if (f == 0)
+        u = 0x80000001u;       /* either zero: -FLT_TRUE_MIN */
+    else if (f > 0)
+        u--;                   /* (+inf: FLT_MAX) */
+    else
+        u++;
+    memcpy(&f, &u, sizeof f);
+    return f;
+}
+
 static float round_down(double v)
 {
     float f = (float)v;
-    return (double)f > v ? nextafterf(f, -INFINITY) : f;
+    return (double)f > v ? float_below(f) : f;
 }
 
 static float round_up(double v)
 {
     float f = (float)v;
-    return (double)f < v ? nextafterf(f, INFINITY) : f;
+    return (double)f < v ? -float_below(-f) : f;
 }
 
 /* The one definition of an item's centre (binning and partition must agree

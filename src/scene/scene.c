@@ -219,24 +219,38 @@ static int any_transparent(const rt_object *o)
 
 /* ---- one block per distinct material ------------------------------------ */
 
-static uint64_t mix_bits(uint64_t h, double v)
+/* A coefficient's bits, with −0 as +0 (the same coefficient). */
+static uint64_t coeff_bits(double v)
 {
     uint64_t b;
-    if (v == 0) v = 0;           /* −0 and +0 are the same coefficient */
+    if (v == 0) v = 0;
     memcpy(&b, &v, sizeof b);
-    h ^= b + 0x9e3779b97f4a7c15ULL + (h << 6) + (h >> 2);
-    return h;
+    return b;
 }
 
+/* Every coefficient's bits times its own odd constant, summed, then mixed:
+ * independent multiplies (commit hashes the material of every object; the
+ * xor-shift chain this replaces was a third of commit's pass over the
+ * objects at 10^6, perf 2026-12-14). */
 static uint64_t material_hash(const rt_material *m)
 {
-    const rt_color *c[] = {&m->ambient, &m->diffuse, &m->specular, &m->emissive,
-                           &m->reflectivity, &m->transparency};
-    uint64_t h = (uint64_t)m->fresnel;
-    size_t i;
-    for (i = 0; i < sizeof c / sizeof c[0]; i++)
-        h = mix_bits(mix_bits(mix_bits(h, c[i]->r), c[i]->g), c[i]->b);
-    return mix_bits(mix_bits(h, m->shininess), m->ior);
+    const double v[20] = {m->ambient.r, m->ambient.g, m->ambient.b,
+                          m->diffuse.r, m->diffuse.g, m->diffuse.b,
+                          m->specular.r, m->specular.g, m->specular.b,
+                          m->emissive.r, m->emissive.g, m->emissive.b,
+                          m->reflectivity.r, m->reflectivity.g, m->reflectivity.b,
+                          m->transparency.r, m->transparency.g, m->transparency.b,
+                          m->shininess, m->ior};
+    uint64_t h = m->fresnel != 0, k = 0x9e3779b97f4a7c15ULL;
+    int i;
+    for (i = 0; i < 20; i++) {
+        uint64_t b = coeff_bits(v[i]);
+        h += (b ^ (b >> 32)) * k;
+        k += 0x632be59bd9b4e01aULL;    /* (even: k stays odd) */
+    }
+    h ^= h >> 31;
+    h *= 0x94d049bb133111ebULL;
+    return h ^ (h >> 29);
 }
 
 static int color_eq(rt_color a, rt_color b) { return a.r == b.r && a.g == b.g && a.b == b.b; }
