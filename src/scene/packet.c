@@ -57,7 +57,7 @@ typedef struct packet_rays {
 
 /* rays[0..n) into r: the reciprocals as rt__bvh_ray_init forms them (a
  * component below DBL_MIN gives ±inf by its sign bit). */
-static void packet_rays_fill(packet_rays *r, const rt_ray *rays, int n)
+static RT_VECTOR_CLONES void packet_rays_fill(packet_rays *r, const rt_ray *rays, int n)
 {
     int i, a;
     for (i = 0; i < n; i++) {
@@ -68,13 +68,19 @@ static void packet_rays_fill(packet_rays *r, const rt_ray *rays, int n)
         r->d[1][i] = rays[i].dir.y;
         r->d[2][i] = rays[i].dir.z;
     }
-    /* (gcc 12 will not vectorize this: it sinks the division into the
-     * branches of the select) */
-    for (a = 0; a < 3; a++)
-        for (i = 0; i < n; i++) {
-            double d = r->d[a][i];
-            r->inv[a][i] = fabs(d) >= DBL_MIN ? 1.0 / d : copysign(INFINITY, d);
-        }
+    /* three loops, so that gcc 12 vectorizes each (in one it sinks the
+     * division into a branch of the select); ±DBL_MIN stands in for a
+     * tiny component so that no lane divides by 0 */
+    for (a = 0; a < 3; a++) {
+        const double *d = r->d[a];
+        double *inv = r->inv[a];
+        for (i = 0; i < n; i++)
+            inv[i] = fabs(d[i]) >= DBL_MIN ? d[i] : copysign(DBL_MIN, d[i]);
+        for (i = 0; i < n; i++)
+            inv[i] = 1.0 / inv[i];
+        for (i = 0; i < n; i++)
+            inv[i] = fabs(d[i]) >= DBL_MIN ? inv[i] : copysign(INFINITY, d[i]);
+    }
 }
 
 /* Builds the packet of the n rays in r; 0 when they do not share a
