@@ -169,19 +169,19 @@ static void shadow_packets_match_one_feeler_at_a_time_bit_for_bit(void **state)
     rt_scene_destroy(s);
 }
 
-/* The packet leaf's sphere filter may drop a ray only when the sphere's own
- * routine reports no hit for it, and must drop most of the clear misses
- * (else it filters nothing).  Rays near tangency (impact parameter
- * 1 ± 10^-k), with zero direction components, and under similarities of
- * every scale. */
-static void sphere_filter_drops_only_misses(void **state)
+/* The packet leaf's sphere roots must be rt__sphere_roots' own doubles
+ * wherever they do not defer to it (state 2), and must not defer the common
+ * cases (else the vector loop does nothing).  Rays near tangency (impact
+ * parameter 1 ± 10^-k), with zero direction components, starting inside,
+ * under similarities of every scale. */
+static void sphere_packet_roots_are_the_one_ray_roots(void **state)
 {
     enum { N = 64 };
-    double o[3][N], d[3][N], test[N];
+    double o[3][N], d[3][N], st[N], r0[N], r1[N];
     const double *const op[3] = { o[0], o[1], o[2] };
     const double *const dp[3] = { d[0], d[1], d[2] };
-    long misses = 0, dropped = 0, clear = 0, clear_dropped = 0, round;
-    int is_clear[N];
+    long misses = 0, roots = 0, clear_misses = 0, clear_hits = 0, round;
+    int kind[N];       /* 1: a clear miss, 2: a clear hit, 0: other */
     (void)state;
     for (round = 0; round < 4000; round++) {
         double scale = pow(10.0, uniform(-6, 6));
@@ -192,47 +192,53 @@ static void sphere_filter_drops_only_misses(void **state)
         for (i = 0; i < N; i++) {
             /* a direction, and a start at impact parameter b from the
              * centre along a normal to it, backed off along the ray */
-            double dir[3], nrm[3], dd = 0, dn = 0, b;
+            double dir[3], nrm[3], dd = 0, dn = 0, b, back = i % 5 == 4 ? 0 : 5;
             int kk = 1 + (int)(round + i) % 15;
             for (a = 0; a < 3; a++) {
                 dir[a] = uniform(-1, 1) * uniform(1e-3, 1e3);
                 nrm[a] = uniform(-1, 1);
             }
             if (i % 7 == 0)
-                dir[i % 3] = 0;               /* the axis path must keep them */
+                dir[i % 3] = 0;               /* the axis path: deferred */
             for (a = 0; a < 3; a++) dd += dir[a] * dir[a];
             for (a = 0; a < 3; a++) dn += dir[a] * nrm[a];
             for (a = 0; a < 3; a++) nrm[a] -= dir[a] * dn / dd;
             dn = sqrt(nrm[0] * nrm[0] + nrm[1] * nrm[1] + nrm[2] * nrm[2]);
             b = i % 3 == 0 ? uniform(0, 3) : 1 + (i % 2 ? 1 : -1) * pow(10.0, -kk);
-            is_clear[i] = i % 7 != 0 && b > 1.3;
+            /* clear: far from tangency and from the surface (|disc| >= 0.5 a,
+             * ||S|² − 1| >= 0.5 when backed off 5 radii) */
+            kind[i] = i % 7 == 0 || back == 0 ? 0 : b > 1.3 ? 1 : b < 0.7 ? 2 : 0;
             for (a = 0; a < 3; a++) {
-                o[a][i] = t[a] + scale * (nrm[a] / dn * b - 5 * dir[a] / sqrt(dd));
+                o[a][i] = t[a] + scale * (nrm[a] / dn * b - back * dir[a] / sqrt(dd));
                 d[a][i] = dir[a];
             }
         }
-        rt__sphere_sure_misses(N, op, dp, t, k, test);
+        rt__sphere_packet_roots(N, op, dp, t, k, st, r0, r1);
         for (i = 0; i < N; i++) {
             rt_ray g = rt_ray_make(rt_vec3_make((o[0][i] - t[0]) * k, (o[1][i] - t[1]) * k,
                                                 (o[2][i] - t[2]) * k),
                                    rt_vec3_scale(rt_vec3_make(d[0][i], d[1][i], d[2][i]), k));
-            double t0, t1;
+            double t0 = 0, t1 = 0;
             int hit = rt__sphere_roots(&g, &t0, &t1);
-            assert_true(test[i] == 0 || test[i] == 1);
-            if (hit && test[i] == 0)
-                fail_msg("round %ld ray %d: dropped, but the sphere is hit at %.17g", round, i, t0);
-            misses += !hit;
-            dropped += test[i] == 0;
-            clear += is_clear[i];
-            clear_dropped += is_clear[i] && test[i] == 0;
+            assert_true(st[i] == 0 || st[i] == 1 || st[i] == 2);
+            if (st[i] == 0 && hit)
+                fail_msg("round %ld ray %d: a miss, but the sphere is hit at %.17g", round, i, t0);
+            if (st[i] == 1 && (!hit || r0[i] != t0 || r1[i] != t1))
+                fail_msg("round %ld ray %d: roots %.17g %.17g, one ray %d %.17g %.17g", round, i,
+                         r0[i], r1[i], hit, t0, t1);
+            misses += st[i] == 0;
+            roots += st[i] == 1;
+            if (kind[i] == 1) {
+                assert_true(st[i] == 0);
+                clear_misses++;
+            } else if (kind[i] == 2) {
+                assert_true(st[i] == 1);
+                clear_hits++;
+            }
         }
     }
-    /* every clear miss (impact parameter over 1.3, no zero component:
-     * |disc| >= 0.69 a, far outside the l-form band) is dropped */
-    assert_true(misses > 50000);
-    assert_true(clear > 20000);
-    assert_int_equal(clear_dropped, clear);
-    assert_true(dropped >= clear);
+    assert_true(clear_misses > 10000 && clear_hits > 5000);
+    assert_true(misses >= clear_misses && roots >= clear_hits);
 }
 
 /* The packet's plane times are rt__plane_time's, bit for bit, including
@@ -349,7 +355,7 @@ int main(void)
         cmocka_unit_test(packets_find_the_hits_of_one_by_one_traversal),
         cmocka_unit_test(packets_with_axis_aligned_or_diverging_rays_fall_back_exactly),
         cmocka_unit_test(shadow_packets_match_one_feeler_at_a_time_bit_for_bit),
-        cmocka_unit_test(sphere_filter_drops_only_misses),
+        cmocka_unit_test(sphere_packet_roots_are_the_one_ray_roots),
         cmocka_unit_test(plane_times_match_one_ray_at_a_time),
         cmocka_unit_test(packets_over_similar_spheres_and_floors_match_one_by_one),
     };

@@ -224,13 +224,6 @@ static RT_VECTOR_CLONES void generic_rays(const rt_object *o, const packet_rays 
 
 /* The vector loops of the shapes, built in this file's copies for each
  * vector width (src/core/vector.h). */
-static RT_VECTOR_CLONES void sphere_sure_misses(int n, const double *const o[3],
-                                                const double *const d[3], const double t[3],
-                                                double k, double *test)
-{
-    rt__sphere_sure_misses(n, o, d, t, k, test);
-}
-
 static RT_VECTOR_CLONES void sphere_roots(int n, const double *const o[3],
                                           const double *const d[3], const double t[3],
                                           double k, double *state, double *t0, double *t1)
@@ -279,16 +272,17 @@ static void loose_test(const rt_scene *s, const rt_ray *rays, int n, const packe
 }
 
 /* Below this many rays entering a leaf, its spheres are tested ray by ray
- * without the all-rays filter (gathering the rays costs more than the
- * filter saves). */
+ * without the all-rays roots (gathering the rays costs more than the
+ * vector loop saves). */
 #define RT_PACKET_FILTER_MIN 4
 
 /* The closest-hit tests of leaf nd for the m rays idx[0..m) that enter it.
- * For a sphere placed by a similarity (most objects of big scenes) the rays
- * its own test surely misses are first dropped all at once
- * (rt__sphere_sure_misses: the same verdict, bit for bit); the rest are
- * tested one by one.  Every ray meets the leaf's objects in the order one
- * ray alone would.  Returns whether some ray's best time changed. */
+ * For a sphere placed by a similarity (most objects of big scenes) the
+ * roots of all of them come at once (rt__sphere_packet_roots: the same
+ * doubles, bit for bit), and only the rays it leaves to rt__sphere_roots'
+ * other paths are tested one by one.  Every ray meets the leaf's objects in
+ * the order one ray alone would.  Returns whether some ray's best time
+ * changed. */
 static int leaf_test(const rt_scene *s, const rt__bvh_node *nd, const rt_ray *rays,
                       const int *idx, int m, packet_rays *r, rt__closest *out,
                       rt__trace *tr)
@@ -398,14 +392,15 @@ void rt__scene_closest_packet(const rt_scene *s, const rt_ray *rays, int n, rt__
 
 /* A shadow packet's leaf: the feelers still active that enter it (their
  * best time is 1, a blocked one's −inf, so leaf_enter drops it) test its
- * objects, each feeler in the order one feeler alone would, a sphere's sure
- * misses dropped first for all of them at once (as in leaf_test).  Returns
+ * objects, each feeler in the order one feeler alone would, a sphere's roots
+ * for all of them at once (as in leaf_test).  Returns
  * how many feelers the leaf blocked. */
 static int shadow_leaf(const rt_scene *s, const rt__bvh_node *nd, const packet *p,
                        const rt_ray *rays, const rt_object *const *skip, int n,
                        packet_rays *r, rt__trace *tr, rt_color *keep, int *blocked)
 {
-    double go[3][RT_PACKET_MAX], gd[3][RT_PACKET_MAX], test[RT_PACKET_MAX];
+    double go[3][RT_PACKET_MAX], gd[3][RT_PACKET_MAX];
+    double state[RT_PACKET_MAX], t0[RT_PACKET_MAX], t1[RT_PACKET_MAX];
     const double *const o[3] = { go[0], go[1], go[2] };
     const double *const d[3] = { gd[0], gd[1], gd[2] };
     int idx[RT_PACKET_MAX];
@@ -424,14 +419,20 @@ static int shadow_leaf(const rt_scene *s, const rt__bvh_node *nd, const packet *
                     }
                 gathered = 1;
             }
-            sphere_sure_misses(m, o, d, obj->x.sim.t, obj->x.sim.inv_s, test);
+            sphere_roots(m, o, d, obj->x.sim.t, obj->x.sim.inv_s, state, t0, t1);
         }
         for (j = 0; j < m; j++) {
             int i = idx[j];
             if (blocked[i] || obj == (skip ? skip[i] : NULL))
                 continue;
-            if (filtered && test[j] == 0) {
-                tr->stats.shape_tests[RT_SHAPE_SPHERE]++;   /* tested, as counted */
+            if (filtered && state[j] != 2) {
+                /* what rt__shadow_test does with the roots */
+                tr->stats.shape_tests[RT_SHAPE_SPHERE]++;
+                if (state[j] == 0 || !rt__shadow_roots(s, obj, t0[j], t1[j], &keep[i]))
+                    continue;
+                blocked[i] = 1;
+                r->best[i] = -INFINITY;
+                newly++;
                 continue;
             }
             if (rt__shadow_test(s, obj, &rays[i], tr, &keep[i])) {
@@ -450,9 +451,13 @@ void rt__scene_shadow_packet(const rt_scene *s, const rt_ray *rays,
 {
     rt_color keep[RT_PACKET_MAX];
     packet_rays r;
+    double gs[3][RT_PACKET_MAX], gc[3][RT_PACKET_MAX], t[RT_PACKET_MAX];
+    const double *const gsp[3] = { gs[0], gs[1], gs[2] };
+    const double *const gcp[3] = { gc[0], gc[1], gc[2] };
     packet p;
     const rt__bvh_node *nodes = s->bvh.nodes;
     uint32_t stack[RT_BVH_MAX_DEPTH];
+    size_t k;
     int sp = 0, i, left = 0;
     uint32_t node = 0;
 
@@ -467,15 +472,31 @@ void rt__scene_shadow_packet(const rt_scene *s, const rt_ray *rays,
             blocked[i] = rt__scene_shadow_skip(s, &rays[i], skip ? skip[i] : NULL, tr, &light[i]);
         return;
     }
-    /* the loose objects first, per feeler, as rt__scene_shadow_skip does */
+    /* the loose objects first, each feeler testing them in the order
+     * rt__scene_shadow_skip does; a plane's times for all at once */
     for (i = 0; i < n; i++) {
-        const rt_object *sk = skip ? skip[i] : NULL;
-        size_t k;
         keep[i] = rt_color_make(1, 1, 1);
         blocked[i] = 0;
-        for (k = 0; k < s->loose_count && !blocked[i]; k++)
-            if (s->loose[k] != sk && rt__shadow_test(s, s->loose[k], &rays[i], tr, &keep[i]))
-                blocked[i] = 1;
+    }
+    for (k = 0; k < s->loose_count; k++) {
+        const rt_object *o = s->loose[k];
+        int planes = o->kind == RT_SHAPE_PLANE && o->casts_shadow;
+        if (planes) {
+            generic_rays(o, &r, n, gs, gc);
+            plane_times(n, gsp, gcp, t);
+        }
+        for (i = 0; i < n; i++) {
+            if (blocked[i] || o == (skip ? skip[i] : NULL))
+                continue;
+            if (planes) {                  /* rt__shadow_test's plane branch */
+                tr->stats.shape_tests[RT_SHAPE_PLANE]++;
+                blocked[i] = rt__shadow_roots(s, o, t[i], NAN, &keep[i]);
+            } else {
+                blocked[i] = rt__shadow_test(s, o, &rays[i], tr, &keep[i]);
+            }
+        }
+    }
+    for (i = 0; i < n; i++) {
         left += !blocked[i];
         r.best[i] = blocked[i] ? -INFINITY : 1.0;
     }

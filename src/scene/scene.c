@@ -577,6 +577,23 @@ static rt_color crossing(const rt_object *leaf)
 
 /* Crossings of one object by a feeler over (0,1): returns 1 when blocked,
  * else filters *keep by what each crossing lets through. */
+int rt__shadow_roots(const rt_scene *s, const rt_object *o, double t0, double t1,
+                     rt_color *keep)
+{
+    const double t[2] = { t0, t1 };
+    int k;
+    for (k = 0; k < 2; k++) {
+        if (!(t[k] > 0 && t[k] < 1))
+            continue;
+        if (!s->has_transparency)
+            return 1;
+        *keep = rt_color_mul(*keep, crossing(o));
+        if (is_black(*keep))
+            return 1;
+    }
+    return 0;
+}
+
 int rt__shadow_test(const rt_scene *s, const rt_object *o, const rt_ray *ray, rt__trace *tr,
                     rt_color *keep)
 {
@@ -598,31 +615,18 @@ int rt__shadow_test(const rt_scene *s, const rt_object *o, const rt_ray *ray, rt
         /* the times are all a feeler needs: no hit records */
         rt_ray g = rt__object_generic_ray(o, ray);
         double t[2];
-        int k;
         tr->stats.shape_tests[RT_SHAPE_SPHERE]++;
         if (!rt__sphere_roots(&g, &t[0], &t[1]))
             return 0;
-        for (k = 0; k < 2; k++) {
-            if (!(t[k] > 0 && t[k] < 1))
-                continue;
-            if (!s->has_transparency)
-                return 1;
-            *keep = rt_color_mul(*keep, crossing(o));
-            if (is_black(*keep))
-                return 1;
-        }
+        return rt__shadow_roots(s, o, t[0], t[1], keep);
     } else if (o->kind == RT_SHAPE_PLANE) {
         /* a floor meets most feelers' lines: its time alone */
         rt_ray g = rt__object_generic_ray(o, ray);
         double t;
         tr->stats.shape_tests[RT_SHAPE_PLANE]++;
-        if (!rt__plane_time(&g, &t) || !(t < 1))
+        if (!rt__plane_time(&g, &t))
             return 0;
-        if (!s->has_transparency)
-            return 1;
-        *keep = rt_color_mul(*keep, crossing(o));
-        if (is_black(*keep))
-            return 1;
+        return rt__shadow_roots(s, o, t, NAN, keep);
     } else {
         rt_hitinfo hits[RT_MAX_SHAPE_HITS];
         rt_ray g = rt__object_generic_ray(o, ray);

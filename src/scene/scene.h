@@ -60,6 +60,10 @@ RT_INTERNAL int rt__scene_closest_skip(const rt_scene *s, const rt_ray *ray,
 RT_INTERNAL void rt__closest_test(const rt_object *o, const rt_ray *ray, rt__trace *tr,
                                   rt__closest *c);
 
+/* What a feeler's crossings of o at the roots t0, t1 of its line do: 1
+ * when blocked, else *keep filtered by each crossing in (0, 1). */
+RT_INTERNAL int rt__shadow_roots(const rt_scene *s, const rt_object *o, double t0, double t1,
+                                 rt_color *keep);
 /* Crossings of one object by a feeler over (0,1): returns 1 when blocked,
  * else filters *keep by what each crossing lets through. */
 RT_INTERNAL int rt__shadow_test(const rt_scene *s, const rt_object *o, const rt_ray *ray,

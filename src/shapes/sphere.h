@@ -42,47 +42,12 @@ RT_INTERNAL int rt__sphere_roots(const rt_ray *ray, double *t0, double *t1);
  * recomputed accurately (norm2_minus_one_accurate in sphere.c). */
 #define RT_SPHERE_NEAR_SURFACE 0.5
 
-/* For n rays given as arrays (start o[axis][i], direction d[axis][i]) and a
- * sphere placed by a similarity (generic ray ((o − t)·k, d·k), formed as
- * rt__object_generic_ray forms it): test[i] = 0 for every ray that
- * rt__sphere_roots surely reports as a miss, found by the very operations of
- * its common path, so the verdict is the same bit for bit; test[i] = 1
- * for the others.  A loop the compiler vectorizes (src/core/vector.h): the
- * packet leaf's filter (whose caller is built for vectors, see
- * src/core/vector.h). */
-static inline void rt__sphere_sure_misses(int n, const double *const o[3],
-                                          const double *const d[3], const double t[3],
-                                          double k, double *test)
-{
-    const double *ox = o[0], *oy = o[1], *oz = o[2], *dx = d[0], *dy = d[1], *dz = d[2];
-    const double tx = t[0], ty = t[1], tz = t[2];
-    int i;
-    for (i = 0; i < n; i++) {
-        /* sphere_roots_fast: S, c, a, S × c and a − |S × c|², operation by
-         * operation (rt_vec3_dot, rt_vec3_cross); it returns 0 exactly when
-         * a is in range, no component of c is 0, the l-form band is not
-         * entered and disc is negative but not −∞.  Each condition is a
-         * select of doubles, not a branch (gcc 12 vectorizes these only
-         * when the selected values are doubles too). */
-        double sx = (ox[i] - tx) * k, sy = (oy[i] - ty) * k, sz = (oz[i] - tz) * k;
-        double cx = dx[i] * k, cy = dy[i] * k, cz = dz[i] * k;
-        double a = cx * cx + cy * cy + cz * cz;
-        double wx = sy * cz - sz * cy, wy = sz * cx - sx * cz, wz = sx * cy - sy * cx;
-        double disc = a - (wx * wx + wy * wy + wz * wz);
-        double keep = 0;
-        keep = a >= RT_DIR_NORM2_MIN ? keep : 1;
-        keep = a <= RT_DIR_NORM2_MAX ? keep : 1;
-        keep = cx != 0 ? keep : 1;
-        keep = cy != 0 ? keep : 1;
-        keep = cz != 0 ? keep : 1;
-        keep = disc < 0 ? keep : 1;
-        keep = fabs(disc) >= RT_SPHERE_CROSS_BAND * a ? keep : 1;
-        keep = disc != -HUGE_VAL ? keep : 1;
-        test[i] = keep;
-    }
-}
-/* The roots of the packet's rays (given as for rt__sphere_sure_misses) by
- * the operations of rt__sphere_roots' common path, lane by lane:
+/* The roots of n rays given as arrays (start o[axis][i], direction
+ * d[axis][i]) with a sphere placed by a similarity (generic ray
+ * ((o − t)·k, d·k), formed as rt__object_generic_ray forms it), by the
+ * operations of rt__sphere_roots' common path, lane by lane (a loop the
+ * compiler vectorizes where its caller is built for vectors,
+ * src/core/vector.h):
  * state[i] = 0 for a miss, 1 for roots t0[i] <= t1[i] (the very doubles
  * rt__sphere_roots gives), 2 where rt__sphere_roots takes another path (a
  * zero direction component, the l-form band, S near the surface, overflow):
