@@ -8,7 +8,9 @@
  * register: where the toolchain can pick a version at load time (GNU ifunc:
  * gcc or clang on x86-64 Linux), RT_VECTOR_CLONES also builds AVX2 and
  * AVX-512 copies of the function and the CPU's best one is called.  The
- * results are the same on every CPU: only the width changes. */
+ * results are the same on every CPU: only the width changes.  (clang cannot
+ * combine target_clones with hidden visibility: use it on static
+ * functions.) */
 #ifndef RT_CORE_VECTOR_H
 #define RT_CORE_VECTOR_H
 
@@ -31,6 +33,14 @@
 #endif
 #ifndef RT_VECTOR_CLONES
 #  define RT_VECTOR_CLONES
+#endif
+
+/* A hint to fetch the cache line at p now (no effect on results): where a
+ * packet will soon read objects scattered over memory. */
+#if defined(__GNUC__) && !defined(RT_NO_PREFETCH)
+#  define RT_PREFETCH(p) __builtin_prefetch(p)
+#else
+#  define RT_PREFETCH(p) ((void)(p))
 #endif
 
 #endif

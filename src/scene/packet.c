@@ -337,6 +337,19 @@ static int leaf_test(const rt_scene *s, const rt__bvh_node *nd, const rt_ray *ra
     return changed;
 }
 
+/* Starts fetching the objects of a leaf the packet will visit: in a big
+ * scene they lie anywhere in memory (wherever the caller allocated them),
+ * and the fetch overlaps the work on the nearer child. */
+static void prefetch_leaf(const rt_scene *s, const rt__bvh_node *nd)
+{
+    uint32_t k;
+    for (k = 0; k < nd->count; k++) {
+        const char *o = (const char *)s->bvh_objects[nd->index + k];
+        RT_PREFETCH(o);
+        RT_PREFETCH(o + sizeof(rt_object) - 1);
+    }
+}
+
 void rt__scene_closest_packet(const rt_scene *s, const rt_ray *rays, int n, rt__closest *out,
                               int *found, rt__trace *tr)
 {
@@ -378,10 +391,13 @@ void rt__scene_closest_packet(const rt_scene *s, const rt_ray *rays, int n, rt__
                 int m = leaf_enter(nd, &p, &r, n, idx);
                 if (leaf_test(s, nd, rays, idx, m, &r, out, tr))
                     tmax = farthest_best(&r, n);
-            } else if (rt__bvh_descend(node + 1, packet_enter(&nodes[node + 1], &p, tmax),
-                                       nd->index, packet_enter(&nodes[nd->index], &p, tmax),
-                                       stack, &sp, &node)) {
-                continue;
+            } else {
+                double tl = packet_enter(&nodes[node + 1], &p, tmax);
+                double tr_ = packet_enter(&nodes[nd->index], &p, tmax);
+                if (tl < INFINITY) prefetch_leaf(s, &nodes[node + 1]);
+                if (tr_ < INFINITY) prefetch_leaf(s, &nodes[nd->index]);
+                if (rt__bvh_descend(node + 1, tl, nd->index, tr_, stack, &sp, &node))
+                    continue;
             }
             if (!rt__bvh_pop(stack, &sp, tmax, &node))
                 break;
