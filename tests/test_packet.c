@@ -6,6 +6,7 @@
 #include "scene/trace.h"
 #include "shapes/sphere.h"
 #include "shapes/plane.h"
+#include "render/camera.h"
 
 static rt_scene *random_scene(int n)
 {
@@ -42,7 +43,7 @@ static void check_packet(const rt_scene *s, const rt_ray *rays, int n, long *hit
     int found[RT_PACKET_MAX], i;
     rt__trace tr;
     rt__trace_init(&tr);
-    rt__scene_closest_packet(s, rays, n, got, found, &tr);
+    rt__scene_closest_packet(s, rays, n, 0, got, found, &tr);
     for (i = 0; i < n; i++) {
         int f = rt__scene_closest_deferred(s, &rays[i], &want, &tr);
         assert_int_equal(found[i], f);
@@ -349,6 +350,71 @@ static void packets_over_similar_spheres_and_floors_match_one_by_one(void **stat
     rt_scene_destroy(s);
 }
 
+/* A camera's 8×8 grids of rays through block centres: every direction
+ * component's least and greatest over the grid are at its corners (the
+ * claim rt__scene_closest_packet's grid_w rests on), for cameras looking
+ * every way, rolled, at many resolutions and block sizes; and the grid
+ * packets find the one-by-one hits. */
+static void camera_grids_have_their_extremes_at_the_corners(void **state)
+{
+    rt_scene *s = random_scene(300);
+    long hits = 0, grids = 0, round;
+    (void)state;
+    for (round = 0; round < 300; round++) {
+        rt_camera cam;
+        rt__camera_frame f;
+        int width = 16 + (int)uniform(0, 2000), height = 16 + (int)uniform(0, 1200);
+        int B = 1 + (int)(round % 4), P = 8, qx, qy;
+        rt_vec3 eye = rt_vec3_make(uniform(-60, 60), uniform(-60, 60), uniform(-60, 60));
+        rt_vec3 look = rt_vec3_make(uniform(-5, 5), uniform(-5, 5), uniform(-5, 5));
+        assert_int_equal(rt_camera_look_at(&cam, eye, look, rt_vec3_make(0, 1, 0),
+                                           uniform(10, 120), (double)width / height), RT_OK);
+        rt_camera_roll(&cam, uniform(-180, 180));
+        rt__camera_prepare(&cam, width, height, &f);
+        for (qy = 0; qy * B < height; qy += P * 7)
+            for (qx = 0; qx * B < width; qx += P * 5) {
+                rt_ray rays[RT_PACKET_MAX];
+                rt__closest got[RT_PACKET_MAX];
+                int found[RT_PACKET_MAX], n = 0, w = 0, bx, by, a, i;
+                rt__trace tr;
+                for (by = qy; by < qy + P && by * B < height; by++)
+                    for (bx = qx, w = 0; bx < qx + P && bx * B < width; bx++, w++)
+                        rays[n++] = rt__camera_frame_ray(&f, bx * B + 0.5 * B, by * B + 0.5 * B);
+                for (a = 0; a < 3; a++) {
+                    const int corner[4] = { 0, w - 1, n - w, n - 1 };
+                    double lo = INFINITY, hi = -INFINITY, clo = INFINITY, chi = -INFINITY;
+                    for (i = 0; i < n; i++) {
+                        double v = a == 0 ? rays[i].dir.x : a == 1 ? rays[i].dir.y : rays[i].dir.z;
+                        lo = v < lo ? v : lo;
+                        hi = v > hi ? v : hi;
+                    }
+                    for (i = 0; i < 4; i++) {
+                        const rt_vec3 d = rays[corner[i]].dir;
+                        double v = a == 0 ? d.x : a == 1 ? d.y : d.z;
+                        clo = v < clo ? v : clo;
+                        chi = v > chi ? v : chi;
+                    }
+                    assert_true(lo == clo && hi == chi);
+                }
+                grids++;
+                rt__trace_init(&tr);
+                rt__scene_closest_packet(s, rays, n, w, got, found, &tr);
+                for (i = 0; i < n; i++) {
+                    rt__closest want;
+                    int f1 = rt__scene_closest_deferred(s, &rays[i], &want, &tr);
+                    assert_int_equal(found[i], f1);
+                    if (f1) {
+                        assert_true(got[i].hit.t == want.hit.t && got[i].object == want.object);
+                        hits++;
+                    }
+                }
+                rt__trace_release(&tr);
+            }
+    }
+    assert_true(grids > 3000 && hits > 1000);
+    rt_scene_destroy(s);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -358,6 +424,7 @@ int main(void)
         cmocka_unit_test(sphere_packet_roots_are_the_one_ray_roots),
         cmocka_unit_test(plane_times_match_one_ray_at_a_time),
         cmocka_unit_test(packets_over_similar_spheres_and_floors_match_one_by_one),
+        cmocka_unit_test(camera_grids_have_their_extremes_at_the_corners),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

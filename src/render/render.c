@@ -129,12 +129,13 @@ static long long render_tile(const job *j, int k, float *scratch, rt__trace *tr)
         for (qx = bx0; qx <= bx1; qx += P) {
             rt_ray rays[RT_PACKET_MAX];
             rt_color c[RT_PACKET_MAX];
-            int n = 0, i, bx, by;
+            int n = 0, i, bx, by, w = (qx + P <= bx1 + 1 ? P : bx1 + 1 - qx);
             for (by = qy; by < qy + P && by <= by1; by++)
                 for (bx = qx; bx < qx + P && bx <= bx1; bx++)
                     rays[n++] = rt__camera_frame_ray(&j->frame, bx * B + 0.5 * B,
                                                      by * B + 0.5 * B);
-            rt__shade_packet(j->scene, rays, n, c, tr);
+            /* a grid of w columns, monotone in both (see rt__scene_closest_packet) */
+            rt__shade_packet(j->scene, rays, n, w, c, tr);
             i = 0;
             if (B == 1) {           /* a block is a pixel inside the tile */
                 for (by = qy; by < qy + P && by <= by1; by++) {

@@ -350,8 +350,38 @@ static void prefetch_leaf(const rt_scene *s, const rt__bvh_node *nd)
     }
 }
 
-void rt__scene_closest_packet(const rt_scene *s, const rt_ray *rays, int n, rt__closest *out,
-                              int *found, rt__trace *tr)
+/* packet_make for a camera's grid of n rays, grid_w to a row (see
+ * rt__scene_closest_packet): the least and greatest reciprocal on an axis
+ * are among the four corner rays' (a reciprocal is monotone in its
+ * component where the signs agree, and the corners' agreeing means all
+ * agree), and all rays start at rays[0]'s start. */
+static int packet_make_grid(packet *p, const packet_rays *r, int n, int grid_w)
+{
+    const int corner[4] = { 0, grid_w - 1, n - grid_w, n - 1 };
+    int a, k;
+    for (a = 0; a < 3; a++) {
+        double lo = r->inv[a][0], hi = lo;
+        for (k = 1; k < 4; k++) {
+            double v = r->inv[a][corner[k]];
+            lo = v < lo ? v : lo;
+            hi = v > hi ? v : hi;
+        }
+        if ((lo < 0) != (hi < 0) || !(fabs(lo) <= DBL_MAX && fabs(hi) <= DBL_MAX))
+            return 0;
+        if (!(r->o[a][0] == r->o[a][0]))
+            return 0;
+        p->near[a] = lo < 0 ? 3 + a : a;
+        p->far[a] = lo < 0 ? a : 3 + a;
+        p->inv_lo[a] = lo;
+        p->inv_hi[a] = hi;
+        p->o_near[a] = r->o[a][0];
+        p->o_far[a] = r->o[a][0];
+    }
+    return 1;
+}
+
+void rt__scene_closest_packet(const rt_scene *s, const rt_ray *rays, int n, int grid_w,
+                              rt__closest *out, int *found, rt__trace *tr)
 {
     packet_rays r;
     int idx[RT_PACKET_MAX];
@@ -368,7 +398,8 @@ void rt__scene_closest_packet(const rt_scene *s, const rt_ray *rays, int n, rt__
         return;
     }
     packet_rays_fill(&r, rays, n);
-    if (!packet_make(&p, &r, n)) {
+    if (grid_w > 0 && n % grid_w == 0 ? !packet_make_grid(&p, &r, n, grid_w)
+                                      : !packet_make(&p, &r, n)) {
         for (i = 0; i < n; i++)
             found[i] = rt__scene_closest_deferred(s, &rays[i], &out[i], tr);
         return;

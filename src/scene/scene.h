@@ -78,9 +78,15 @@ RT_INTERNAL int rt__shadow_test(const rt_scene *s, const rt_object *o, const rt_
  * tests, bounded over their start points and directions
  * (src/scene/packet.c); any others are traced one by one.  The hits are
  * those of one-by-one traversal (an exact tie in t between two objects may
- * go to the other one). */
+ * go to the other one).  grid_w > 0 says the rays are a camera's: one start
+ * point, grid_w to a row, in rows, each direction component a monotone
+ * function of the row and of the column (rt__camera_frame_ray through
+ * increasing pixel centres is: every step of it is a rounding of a
+ * monotone operation), so that the four corner rays hold every
+ * component's least and greatest; 0: any rays. */
 RT_INTERNAL void rt__scene_closest_packet(const rt_scene *s, const rt_ray *rays, int n,
-                                          rt__closest *out, int *found, rt__trace *tr);
+                                          int grid_w, rt__closest *out, int *found,
+                                          rt__trace *tr);
 
 /* rt__scene_shadow_skip for n <= RT_PACKET_MAX feelers at once (skip[i]
  * for feeler i; skip may be NULL): blocked[i] its return value, light[i]

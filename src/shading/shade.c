@@ -268,8 +268,8 @@ static void shadow_groups(const rt_scene *s, const rt_ray *feeler, const rt_obje
     }
 }
 
-void rt__shade_packet(const rt_scene *s, const rt_ray *rays, int n, rt_color *out,
-                      rt__trace *tr)
+void rt__shade_packet(const rt_scene *s, const rt_ray *rays, int n, int grid_w,
+                      rt_color *out, rt__trace *tr)
 {
     rt__closest found[RT_PACKET_MAX];
     surface sf[RT_PACKET_MAX];
@@ -277,7 +277,7 @@ void rt__shade_packet(const rt_scene *s, const rt_ray *rays, int n, rt_color *ou
     size_t l;
     rt__path primary;
     rt__path_init(&primary);
-    rt__scene_closest_packet(s, rays, n, found, hit, tr);
+    rt__scene_closest_packet(s, rays, n, grid_w, found, hit, tr);
     for (i = 0; i < n; i++) {
         tr->stats.primary_rays++;
         live[i] = 0;
