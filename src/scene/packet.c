@@ -272,8 +272,9 @@ static void loose_test(const rt_scene *s, const rt_ray *rays, int n, const packe
 }
 
 /* Below this many rays entering a leaf, its spheres are tested ray by ray
- * without the all-rays roots (gathering the rays costs more than the
- * vector loop saves). */
+ * without the all-rays roots (gathering the rays costs about what the
+ * vector loop saves).  Flat: 1, 4 and 8 gave 329.6, 329.5 and 331.1 M
+ * instructions (callgrind, 10^4 spheres, 960x540 primary rays). */
 #define RT_PACKET_FILTER_MIN 4
 
 /* The closest-hit tests of leaf nd for the m rays idx[0..m) that enter it.
