@@ -188,21 +188,29 @@ static double first_guess(double a, double b, double fa, double fb,
     return x;
 }
 
+/* sqrt of the discriminant of the quadratic model f + f' h + f'' h² / 2 of
+ * a function with values fe[] = f, f', f'' (−1 when it has no real root):
+ * computed once per point, shared by the brackets on both sides of it. */
+static double model_sqrt(const double fe[3])
+{
+    double disc = fe[1] * fe[1] - 2.0 * fe[0] * fe[2];
+    return disc >= 0.0 ? sqrt(disc) : -1.0;
+}
+
 /* The root, on the side dir (+1: x > e, −1: x < e), of the local models of
- * a function with values fe[] = f, f', f'' at e: the nearest root of the
- * quadratic model f + f' h + f'' h² / 2, or of the pure quartic model f + h⁴
+ * a function with values fe[] = f, f', f'' at e (sd = model_sqrt(fe)): the
+ * nearest root of the quadratic model, or of the pure quartic model f + h⁴
  * (4th-order contact, e.g. a ray tangent to the top circle, where the
  * quadratic one fails) when that is nearer or the quadratic one is not in
  * (a, b).  Possibly outside (a, b): the caller checks. */
-static double model_root(double e, double dir, const double fe[3], double a,
-                         double b)
+static double model_root(double e, double dir, const double fe[3], double sd,
+                         double a, double b)
 {
     double x = e - dir;
-    double disc = fe[1] * fe[1] - 2.0 * fe[0] * fe[2];
-    if (disc >= 0.0) {
+    if (sd >= 0.0) {
         /* the two roots h2 = 2f / w (the smaller) and h1 = w / f'': h2 when
          * it is on the side dir, else h1 (one division on the common path) */
-        double w = -(fe[1] + copysign(sqrt(disc), fe[1]));
+        double w = -(fe[1] + copysign(sd, fe[1]));
         double h = 2.0 * fe[0] / w;
         if (!(h * dir > 0.0)) {
             double h1 = w / fe[2];
@@ -225,12 +233,13 @@ static double model_root(double e, double dir, const double fe[3], double a,
  * the model root (above) at the end with the smaller |F| (both ends are
  * usually critical points or near them; the quadratic model is excellent on
  * thin tori, where F ≈ 4 G is nearly quadratic across the tube); regula
- * falsi, then the midpoint, when it is not inside. */
+ * falsi, then the midpoint, when it is not inside.  from_a: that end is a;
+ * sd: model_sqrt() there. */
 static double root_guess(double a, double b, const double fa[3],
-                         const double fb[3])
+                         const double fb[3], int from_a, double sd)
 {
-    int from_a = fabs(fa[0]) <= fabs(fb[0]);
-    double x = from_a ? model_root(a, 1.0, fa, a, b) : model_root(b, -1.0, fb, a, b);
+    double x = from_a ? model_root(a, 1.0, fa, sd, a, b)
+                      : model_root(b, -1.0, fb, sd, a, b);
     if (!(x > a && x < b))
         x = a + (b - a) * (fa[0] / (fa[0] - fb[0]));
     if (!(x > a && x < b))
@@ -356,7 +365,7 @@ static double g_refine(const torus_line *L, double a, double b, int sa,
      * (quadratic convergence, with its own model step for near-double
      * roots) finishes it at less cost than Newton on G in double here,
      * which took ~5 steps (sqrt + division each) on grazing rays */
-    x = model_root(start, start == a ? 1.0 : -1.0, ge, a, b);
+    x = model_root(start, start == a ? 1.0 : -1.0, ge, model_sqrt(ge), a, b);
     if (x > a && x < b)
         return x;
     x = start;
@@ -397,10 +406,20 @@ static void roots_refine(const torus_line *L, int nj, const int ia[],
     double a[RT_TORUS_MAX_HITS], b[RT_TORUS_MAX_HITS];
     double fa[RT_TORUS_MAX_HITS], fb[RT_TORUS_MAX_HITS];
     int fell[RT_TORUS_MAX_HITS], active[RT_TORUS_MAX_HITS], left = nj;
+    double sd[RT_TORUS_MAX_HITS + 2];
+    int have_sd[RT_TORUS_MAX_HITS + 2] = { 0 };
     for (int k = 0; k < nj; k++) {
+        /* the model at the end with the smaller |F|; a point between two
+         * brackets (a critical point between two roots) serves both */
+        int from_a = fabs(val[ia[k]][0]) <= fabs(val[ib[k]][0]);
+        int e = from_a ? ia[k] : ib[k];
+        if (!have_sd[e]) {
+            sd[e] = model_sqrt(val[e]);
+            have_sd[e] = 1;
+        }
         a[k] = pts[ia[k]];
         b[k] = pts[ib[k]];
-        u[k] = root_guess(a[k], b[k], val[ia[k]], val[ib[k]]);
+        u[k] = root_guess(a[k], b[k], val[ia[k]], val[ib[k]], from_a, sd[e]);
         fa[k] = val[ia[k]][0];
         fb[k] = val[ib[k]][0];
         fell[k] = 0;
@@ -631,7 +650,9 @@ int rt_torus_hit(double r, const rt_ray *ray, rt_hitinfo hits[RT_TORUS_MAX_HITS]
         lo_is_start = 1;
     }
     if (d.z != 0.0) {
-        double idz = 1.0 / d.z;
+        /* 1 / d.z as |cs| / cs.z: the division need not wait for the
+         * square root (the slack covers the extra rounding) */
+        double idz = sq / cs.z;
         double za = (-(r + TORUS_SLACK) - P0.z) * idz;
         double zb = ((r + TORUS_SLACK) - P0.z) * idz;
         if (za > zb) { double tmp = za; za = zb; zb = tmp; }
@@ -687,7 +708,7 @@ int rt_torus_hit(double r, const rt_ray *ray, rt_hitinfo hits[RT_TORUS_MAX_HITS]
         cp[nc++] = lo;
         L.hp = 0.0;
         if (L.p < 0.0) {
-            double mm = sqrt(-L.p / 6.0);
+            double mm = sqrt(L.p * (-1.0 / 6.0));
             L.hp = 0.5 / L.p;
             if (-mm > lo && -mm < hi) cp[nc++] = -mm;
             if (mm > lo && mm < hi) cp[nc++] = mm;
