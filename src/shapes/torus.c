@@ -203,7 +203,7 @@ static double model_sqrt(const double fe[3])
  * (4th-order contact, e.g. a ray tangent to the top circle, where the
  * quadratic one fails) when that is nearer or the quadratic one is not in
  * (a, b).  Possibly outside (a, b): the caller checks. */
-static double model_root(double e, double dir, const double fe[3], double sd,
+static inline double model_root(double e, double dir, const double fe[3], double sd,
                          double a, double b)
 {
     double x = e - dir;
