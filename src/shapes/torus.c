@@ -56,10 +56,12 @@
  * near-tangent roots on the oracle data. */
 #define TORUS_STEP_STOP 1e-9
 /* The same rule for the Halley iteration on a root of F, which is followed
- * by the Newton polish on G: after a step below this the iterate is within
- * ~C·step³ (≲ 1e-12 C) of the root and the polish squares that.  Measured
- * on the oracle data: 1e-3 gives the same results, 1e-2 loses accuracy. */
-#define TORUS_ROOT_STOP 1e-4
+ * by the third-order polish along the original ray: after a step below this
+ * the iterate is within ~C·step³ (≲ 1e-9 C) of the root, and the polish
+ * cubes that.  Measured on the oracle data: 1e-3 takes 10 % fewer Halley
+ * steps than 1e-4 with the same results and 1.00-1.03 double-double
+ * evaluations per root; 1e-2 needs more of those (up to 1.06). */
+#define TORUS_ROOT_STOP 1e-3
 /* Steps below this (a few ulps of |u| <= 2) end the iteration on G (used
  * near tangency, where convergence may be only linear); also how far inside
  * its bracket a root found at a bracket end is placed. */
@@ -71,11 +73,13 @@
 /* Backstop on the iterations.  Every other step at worst bisects: 2 × 54
  * bisections shrink a bracket of length <= 4 below TORUS_STEP_TOL. */
 #define TORUS_MAX_ITER 110
-/* The polish along the original ray (step 5) stops once the second-order
- * term p = −F'' h² / (2F') that its step added to Newton's h is below this,
- * relative to t: the error left is then of third order, far below an ulp
- * (F is evaluated to ~ε² absolute, far below what moves t by an ulp), and
- * the step rounds to the double nearest the root. */
+/* The polish along the original ray (step 5) stops once the error its
+ * third-order step leaves (estimated from Chebyshev's error constant) is
+ * below this, relative to t: far below an ulp (F is evaluated to ~ε²
+ * absolute, far below what moves t by an ulp), so the step rounds to the
+ * double nearest the root.  (Stopping on the size of the step's own
+ * second-order term instead took a second double-double evaluation on
+ * 2-8 % of the roots of the oracle data, for the same results.) */
 #define TORUS_POLISH_TOL (0.125 * DBL_EPSILON)
 /* Newton's step h = −F/F' is trusted while its second-order term is small,
  * |F'' h| <= TORUS_NEWTON_QUAD |F'| (the quadratic model then moves the
@@ -518,8 +522,8 @@ static double torus_f_dd(double t, rt_vec3 S, rt_vec3 c, const torus_dd *K,
  * near-double root: the start may sit between the two roots of a grazing
  * pair, where F' ~ 0 throws Newton out of the bracket), the step goes to
  * the root of the local quadratic model on the side the sign of F points
- * to; Newton steps follow.  The iteration stops when Newton's predicted
- * next correction, |F''/(2F')| h², is below TORUS_POLISH_TOL |t|.
+ * to; Newton steps follow.  The iteration stops when the error left by
+ * the last (third-order) step is below TORUS_POLISH_TOL |t|.
  * *nrm: the outward normal ∇F/8 = (v x, v y, (v + 2) z)/2 (= ρ ∇G/2 on
  * the surface) at the start point (sub-ulp-of-r steps do not change it). */
 static double polish_t(double t, double ta, double tb, int sa, rt_vec3 S,
@@ -561,10 +565,14 @@ static double polish_t(double t, double ta, double tb, int sa, rt_vec3 S,
              * nearest double instead of landing a few hundredths of an ulp
              * off, on the wrong side of a half-way point */
             double p = -0.5 * f2 * h * h * i1;
+            /* the error left after this third-order step, from Chebyshev's
+             * error constant: 2 p² / h = |p F'' h / F'| (from F'') and
+             * |F''' h³ / (6 F')| with F''' = 24 (X·c) |c|² */
+            double rest = fabs(h * i1) * (fabs(p * f2) + fabs(4.0 * xc * c2) * h * h);
             tn = t + (h + p);
             if (!(tn >= ta && tn <= tb))
                 return t;
-            if (fabs(p) <= TORUS_POLISH_TOL * fabs(tn))
+            if (rest <= TORUS_POLISH_TOL * fabs(tn))
                 return tn;
         } else {
             tn = t + h;
