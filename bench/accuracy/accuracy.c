@@ -92,6 +92,8 @@ typedef struct {
     char name[32];
     long rays, crossings, missed, falses, wrong, order;
     double maxrel, medrel, maxulps, ns;
+    double ray_ns;           /* summary only: median over the rays of the
+                              * cost of one call (ray_cost) */
     double *rel;             /* relative errors of matched crossings */
     long nrel, caprel;
 } stats;
@@ -163,6 +165,45 @@ static double run_pass(const acc_method *m, const case_t *cs, long count, long r
     t1 = now_ns();
     sink += s;
     return t1 - t0;
+}
+
+/* The cost of one call on one ray: RAY_CALLS calls of the same ray timed
+ * together, the least of RAY_REPEATS such timings, less the timer's own
+ * cost (timer_ns).  The branch predictor learns the ray in the repeats, so
+ * this is a lower estimate for the ray; its median over the rays is the
+ * "median cost per call" (the families' ns/call above time mixed passes). */
+#define RAY_CALLS 32
+#define RAY_REPEATS 3
+static double timer_ns;
+
+static double ray_cost(const acc_method *m, const case_t *c)
+{
+    rt_hitinfo h[ACC_MAX_HITS];
+    double best = 1e300, s = 0;
+    int rep, k;
+    for (rep = 0; rep < RAY_REPEATS; rep++) {
+        double t0 = now_ns(), t1;
+        for (k = 0; k < RAY_CALLS; k++) {
+            int n = m->fn(c->param, c->flags, &c->ray, h);
+            s += n;
+        }
+        t1 = now_ns();
+        if (t1 - t0 < best) best = t1 - t0;
+    }
+    sink += s;
+    best = (best - timer_ns) / RAY_CALLS;
+    return best > 0 ? best : 0;
+}
+
+static void measure_timer(void)
+{
+    double v[64];
+    int i;
+    for (i = 0; i < 64; i++) {
+        double t0 = now_ns();
+        v[i] = now_ns() - t0;
+    }
+    timer_ns = median_of(v, 64);
 }
 
 static double time_family(const acc_method *m, const case_t *cs, long count)
@@ -251,6 +292,16 @@ static void run_shape(const char *dir, const shape_desc *sd)
         }
         res->sum.medrel = median_of(res->sum.rel, res->sum.nrel);
         if (wsum > 0) res->sum.ns /= wsum;
+        {
+            double *rc = malloc((size_t)ncase * sizeof *rc);
+            long nr = 0;
+            if (!rc) { fprintf(stderr, "accuracy: out of memory\n"); exit(1); }
+            for (i = 0; i < ncase; i++)
+                if (strcmp(cases[i].fam, ILL_FAMILY))
+                    rc[nr++] = ray_cost(m, &cases[i]);
+            res->sum.ray_ns = median_of(rc, nr);
+            free(rc);
+        }
     }
     free(cases);
 }
@@ -331,18 +382,22 @@ static void write_md(const char *path, const char *png, const char *machine,
     fprintf(fp, "The last two columns are the plotted values: the max relative error over the "
                 "well-conditioned families easy, far, scale, graze_axis (those "
                 "`tests/test_oracle.c` holds to 4 ulps) and the missed + false roots there.\n\n");
+    fprintf(fp, "**ns/ray** = the median over the rays of the cost of one call (%d calls of the "
+                "same ray timed together, the least of %d timings; the branch predictor learns "
+                "the ray, so this is a lower estimate), beside ns/call, the ray-weighted mean "
+                "of the families' medians.\n\n", RAY_CALLS, RAY_REPEATS);
     fprintf(fp, "| shape | method | rays | crossings | missed | false | wrong | max rel | "
-                "median rel | max ulps | ns/call | max rel, well-cond. | missed+false, well-cond. |\n"
-                "|---|---|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|\n");
+                "median rel | max ulps | ns/call | ns/ray | max rel, well-cond. | missed+false, well-cond. |\n"
+                "|---|---|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|\n");
     for (i = 0; i < nresults; i++) {
         const stats *f = &results[i].sum;
         char mx[32], me[32], wm[32];
         fmt_e(mx, sizeof mx, f->maxrel, f->nrel);
         fmt_e(me, sizeof me, f->medrel, f->nrel);
         fmt_e(wm, sizeof wm, results[i].well_maxrel, f->nrel);
-        fprintf(fp, "| %s | %s | %ld | %ld | %ld | %ld | %ld | %s | %s | %.3g | %.1f | %s | %ld |\n",
+        fprintf(fp, "| %s | %s | %ld | %ld | %ld | %ld | %ld | %s | %s | %.3g | %.1f | %.1f | %s | %ld |\n",
                 results[i].shape->name, results[i].method->name, f->rays, f->crossings,
-                f->missed, f->falses, f->wrong, mx, me, f->maxulps, f->ns, wm,
+                f->missed, f->falses, f->wrong, mx, me, f->maxulps, f->ns, f->ray_ns, wm,
                 results[i].well_miss);
     }
     fprintf(fp, "\n## Methods\n\n");
@@ -381,6 +436,7 @@ int main(int argc, char **argv)
         else { fprintf(stderr, "accuracy: unknown option %s\n", argv[i]); return 2; }
     }
 
+    measure_timer();
     results = calloc((size_t)NSHAPES * (size_t)acc_nmethods, sizeof *results);
     pts = calloc((size_t)NSHAPES * (size_t)acc_nmethods, sizeof *pts);
     if (!results || !pts) { fprintf(stderr, "accuracy: out of memory\n"); return 1; }
@@ -395,10 +451,13 @@ int main(int argc, char **argv)
         print_row(stdout, 0, results[i].shape->name, results[i].method->name, &results[i].sum);
         printf("\n");
     }
-    printf("Summary (all families except %s)\n\n", ILL_FAMILY);
+    printf("Summary (all families except %s; ns/call: the ray-weighted mean of the families'\n"
+           "medians; ns/ray: the median over the rays of the cost of one call)\n\n", ILL_FAMILY);
     print_header(stdout, 0);
-    for (i = 0; i < nresults; i++)
+    for (i = 0; i < nresults; i++) {
         print_row(stdout, 0, results[i].shape->name, results[i].method->name, &results[i].sum);
+        printf("%-8s %-17s %-20s %62s %8.1f\n", "", "", "  median ns/ray", "", results[i].sum.ray_ns);
+    }
 
     for (i = 0; i < nresults; i++) {
         const stats *s = &results[i].sum;
