@@ -168,20 +168,21 @@ static double fallback_iterate(double xn, double a, double b, double fa,
  * root of the local quadratic model of F', F'(e) + F'''(e) (x − e)² / 2,
  * from the end with the smaller |F'| (excellent on thin tori, where F ≈ 4 G
  * is nearly quadratic across the tube); otherwise regula falsi; the
- * midpoint as a last resort.  With F''' = 24 e and e² = −p/6,
- * −2 F'(e) / F'''(e) = F'(e) e / (2p): hp = 1/(2p), computed once per ray
- * off the chain, leaves one square root (no division) between F'(e) and
- * the guess. */
-static double first_guess(double a, double b, double fa, double fb,
-                          double hp, int crit_a, int crit_b)
+ * midpoint as a last resort.  With F''' = 24 e, F'(e) = (4p/3) e + q and
+ * e² = −p/6, (x − e)² = −2 F'(e) / F'''(e) = −p/9 + q e / (2p): hp = 1/(2p),
+ * computed once per ray off the chain, leaves a product and a square root
+ * between e and the guess (F'(e) itself, which the guess no longer waits
+ * for, only chooses the end). */
+static double first_guess(const torus_line *L, double a, double b, double fa,
+                          double fb, int crit_a, int crit_b)
 {
     double x = 0.5 * (a + b);
     if (crit_a && (!crit_b || fabs(fa) <= fabs(fb))) {
-        double w = fa * a * hp;
+        double w = L->p * (-1.0 / 9.0) + L->q * a * L->hp;
         if (w > 0.0)
             x = a + sqrt(w);
     } else if (crit_b) {
-        double w = fb * b * hp;
+        double w = L->p * (-1.0 / 9.0) + L->q * b * L->hp;
         if (w > 0.0)
             x = b - sqrt(w);
     }
@@ -283,7 +284,7 @@ static double crit_refine(const torus_line *L, double a, double b, int sa,
                           double fa, double fb, int crit_a, int crit_b,
                           int convex, double fx[3], int *sgn)
 {
-    double x = first_guess(a, b, fa, fb, L->hp, crit_a, crit_b);
+    double x = first_guess(L, a, b, fa, fb, crit_a, crit_b);
     int fell = 0, done;
     *sgn = 0;
     for (int it = 0; it < TORUS_MAX_ITER; it++) {
