@@ -462,19 +462,19 @@ static void roots_refine(const torus_line *L, int nj, const int ia[],
  * 1e-31 near the tube, plus ε²|S| for far origins): the tiny difference
  * r² − (distance to the core circle)² that decides a grazing root survives,
  * where a double (or x87) evaluation loses it to cancellation.  Also
- * returns, in double, x, y, z at t (the leading parts), X·c and v (for the
- * derivatives; accurate to ε and ε² absolute). */
+ * returns, in double, x, y, z at t (the leading parts), X·c, and v as
+ * vh + vl (vh early on the chain, ~ε absolute; vh + vl to ~ε²). */
 typedef struct torus_dd {
     double r2h, r2l;             /* r² = r2h + r2l exactly               */
     double oh, ol;               /* 1 + r² to ~ε²                         */
 } torus_dd;
 
 static double torus_f_dd(double t, rt_vec3 S, rt_vec3 c, const torus_dd *K,
-                         rt_vec3 *X, double *xc, double *v)
+                         rt_vec3 *X, double *xc, double *v, double *vlo)
 {
     double px, pxe, py, pye, pz, pze, sx, sxe, sy, sye, sz, sze;
     double lx, ly, lz, ax, axe, ay, aye, az, aze, m, e1, m2, e2, vh, e3, vl;
-    double vn, v2, v2e, w, e4, f;
+    double v2, v2e, w, e4, f;
     px = rt__dd_two_prod(c.x, t, &pxe);
     py = rt__dd_two_prod(c.y, t, &pye);
     pz = rt__dd_two_prod(c.z, t, &pze);
@@ -500,7 +500,6 @@ static double torus_f_dd(double t, rt_vec3 S, rt_vec3 c, const torus_dd *K,
      * top circle: vl is then not small against vh, and vl² counts) */
     v2 = rt__dd_two_sqr(vh, &v2e);
     v2e += vl * (2.0 * vh + vl);
-    vn = vh + vl;
     /* z² − r² */
     w = rt__dd_two_sum(az, -K->r2h, &e4);
     e4 += aze - K->r2l;
@@ -510,7 +509,8 @@ static double torus_f_dd(double t, rt_vec3 S, rt_vec3 c, const torus_dd *K,
     f = v2 + 4.0 * w;
     *X = rt_vec3_make(sx, sy, sz);
     *xc = (sx * c.x + sy * c.y) + sz * c.z;
-    *v = vn;
+    *v = vh;
+    *vlo = vl;
     return f + (v2e + 4.0 * e4);
 }
 
@@ -533,11 +533,22 @@ static double polish_t(double t, double ta, double tb, int sa, rt_vec3 S,
     double c2 = (c.x * c.x + c.y * c.y) + c.z * c.z;
     for (int it = 0; it < TORUS_POLISH_ITER; it++) {
         rt_vec3 X;
-        double xc, v, f = torus_f_dd(t, S, c, K, &X, &xc, &v);
-        double f1 = 4.0 * v * xc + 8.0 * X.z * c.z;
+        double xc, vh, vl, f = torus_f_dd(t, S, c, K, &X, &xc, &vh, &vl);
+        double v = vh + vl;
+        /* F' from vh, which comes ~17 cycles before vh + vl on the chain;
+         * its error, 4 |vl X·c| (~ε |c|), is kept below 1/16 of F' (else
+         * F' from vh + vl) and counted in the stop test */
+        double f1 = 4.0 * vh * xc + 8.0 * X.z * c.z, d1 = fabs(4.0 * vl * xc);
         double f2 = 8.0 * xc * xc + 4.0 * v * c2 + 8.0 * c.z * c.z;
         double i1 = 1.0 / f1, h = -f * i1, tn;
-        int model = fabs(f2 * h) > TORUS_NEWTON_QUAD * fabs(f1);
+        int model;
+        if (!(16.0 * d1 <= fabs(f1))) {
+            f1 = 4.0 * v * xc + 8.0 * X.z * c.z;
+            d1 = 0.0;
+            i1 = 1.0 / f1;
+            h = -f * i1;
+        }
+        model = fabs(f2 * h) > TORUS_NEWTON_QUAD * fabs(f1);
         if (it == 0)    /* ∇F/8: on the surface v = 2 (ρ − 1), so this is
                          * ρ ∇G/2 = ((ρ − 1) x, (ρ − 1) y, ρ z), without ρ */
             *nrm = rt_vec3_make(0.5 * v * X.x, 0.5 * v * X.y, (0.5 * v + 1.0) * X.z);
@@ -569,7 +580,7 @@ static double polish_t(double t, double ta, double tb, int sa, rt_vec3 S,
             /* the error left after this third-order step, from Chebyshev's
              * error constant: 2 p² / h = |p F'' h / F'| (from F'') and
              * |F''' h³ / (6 F')| with F''' = 24 (X·c) |c|² */
-            double rest = fabs(h * i1) * (fabs(p * f2) + fabs(4.0 * xc * c2) * h * h);
+            double rest = fabs(h * i1) * ((fabs(p * f2) + fabs(4.0 * xc * c2) * h * h) + 2.0 * d1);
             tn = t + (h + p);
             if (!(tn >= ta && tn <= tb))
                 return t;
