@@ -56,10 +56,12 @@
  * near-tangent roots on the oracle data. */
 #define TORUS_STEP_STOP 1e-9
 /* The same rule for the Halley iteration on a root of F, which is followed
- * by the Newton polish on G: after a step below this the iterate is within
- * ~C·step³ (≲ 1e-12 C) of the root and the polish squares that.  Measured
- * on the oracle data: 1e-3 gives the same results, 1e-2 loses accuracy. */
-#define TORUS_ROOT_STOP 1e-4
+ * by the third-order polish along the original ray: after a step below this
+ * the iterate is within ~C·step³ (≲ 1e-9 C) of the root, and the polish
+ * cubes that.  Measured on the oracle data: 1e-3 takes 10 % fewer Halley
+ * steps than 1e-4 with the same results and 1.00-1.03 double-double
+ * evaluations per root; 1e-2 needs more of those (up to 1.06). */
+#define TORUS_ROOT_STOP 1e-3
 /* Steps below this (a few ulps of |u| <= 2) end the iteration on G (used
  * near tangency, where convergence may be only linear); also how far inside
  * its bracket a root found at a bracket end is placed. */
@@ -71,11 +73,13 @@
 /* Backstop on the iterations.  Every other step at worst bisects: 2 × 54
  * bisections shrink a bracket of length <= 4 below TORUS_STEP_TOL. */
 #define TORUS_MAX_ITER 110
-/* The polish along the original ray (step 5) stops once the second-order
- * term p = −F'' h² / (2F') that its step added to Newton's h is below this,
- * relative to t: the error left is then of third order, far below an ulp
- * (F is evaluated to ~ε² absolute, far below what moves t by an ulp), and
- * the step rounds to the double nearest the root. */
+/* The polish along the original ray (step 5) stops once the error its
+ * third-order step leaves (estimated from Chebyshev's error constant) is
+ * below this, relative to t: far below an ulp (F is evaluated to ~ε²
+ * absolute, far below what moves t by an ulp), so the step rounds to the
+ * double nearest the root.  (Stopping on the size of the step's own
+ * second-order term instead took a second double-double evaluation on
+ * 2-8 % of the roots of the oracle data, for the same results.) */
 #define TORUS_POLISH_TOL (0.125 * DBL_EPSILON)
 /* Newton's step h = −F/F' is trusted while its second-order term is small,
  * |F'' h| <= TORUS_NEWTON_QUAD |F'| (the quadratic model then moves the
@@ -164,20 +168,21 @@ static double fallback_iterate(double xn, double a, double b, double fa,
  * root of the local quadratic model of F', F'(e) + F'''(e) (x − e)² / 2,
  * from the end with the smaller |F'| (excellent on thin tori, where F ≈ 4 G
  * is nearly quadratic across the tube); otherwise regula falsi; the
- * midpoint as a last resort.  With F''' = 24 e and e² = −p/6,
- * −2 F'(e) / F'''(e) = F'(e) e / (2p): hp = 1/(2p), computed once per ray
- * off the chain, leaves one square root (no division) between F'(e) and
- * the guess. */
-static double first_guess(double a, double b, double fa, double fb,
-                          double hp, int crit_a, int crit_b)
+ * midpoint as a last resort.  With F''' = 24 e, F'(e) = (4p/3) e + q and
+ * e² = −p/6, (x − e)² = −2 F'(e) / F'''(e) = −p/9 + q e / (2p): hp = 1/(2p),
+ * computed once per ray off the chain, leaves a product and a square root
+ * between e and the guess (F'(e) itself, which the guess no longer waits
+ * for, only chooses the end). */
+static double first_guess(const torus_line *L, double a, double b, double fa,
+                          double fb, int crit_a, int crit_b)
 {
     double x = 0.5 * (a + b);
     if (crit_a && (!crit_b || fabs(fa) <= fabs(fb))) {
-        double w = fa * a * hp;
+        double w = L->p * (-1.0 / 9.0) + L->q * a * L->hp;
         if (w > 0.0)
             x = a + sqrt(w);
     } else if (crit_b) {
-        double w = fb * b * hp;
+        double w = L->p * (-1.0 / 9.0) + L->q * b * L->hp;
         if (w > 0.0)
             x = b - sqrt(w);
     }
@@ -188,21 +193,29 @@ static double first_guess(double a, double b, double fa, double fb,
     return x;
 }
 
+/* sqrt of the discriminant of the quadratic model f + f' h + f'' h² / 2 of
+ * a function with values fe[] = f, f', f'' (−1 when it has no real root):
+ * computed once per point, shared by the brackets on both sides of it. */
+static double model_sqrt(const double fe[3])
+{
+    double disc = fe[1] * fe[1] - 2.0 * fe[0] * fe[2];
+    return disc >= 0.0 ? sqrt(disc) : -1.0;
+}
+
 /* The root, on the side dir (+1: x > e, −1: x < e), of the local models of
- * a function with values fe[] = f, f', f'' at e: the nearest root of the
- * quadratic model f + f' h + f'' h² / 2, or of the pure quartic model f + h⁴
+ * a function with values fe[] = f, f', f'' at e (sd = model_sqrt(fe)): the
+ * nearest root of the quadratic model, or of the pure quartic model f + h⁴
  * (4th-order contact, e.g. a ray tangent to the top circle, where the
  * quadratic one fails) when that is nearer or the quadratic one is not in
  * (a, b).  Possibly outside (a, b): the caller checks. */
-static double model_root(double e, double dir, const double fe[3], double a,
-                         double b)
+static inline double model_root(double e, double dir, const double fe[3], double sd,
+                         double a, double b)
 {
     double x = e - dir;
-    double disc = fe[1] * fe[1] - 2.0 * fe[0] * fe[2];
-    if (disc >= 0.0) {
+    if (sd >= 0.0) {
         /* the two roots h2 = 2f / w (the smaller) and h1 = w / f'': h2 when
          * it is on the side dir, else h1 (one division on the common path) */
-        double w = -(fe[1] + copysign(sqrt(disc), fe[1]));
+        double w = -(fe[1] + copysign(sd, fe[1]));
         double h = 2.0 * fe[0] / w;
         if (!(h * dir > 0.0)) {
             double h1 = w / fe[2];
@@ -225,12 +238,13 @@ static double model_root(double e, double dir, const double fe[3], double a,
  * the model root (above) at the end with the smaller |F| (both ends are
  * usually critical points or near them; the quadratic model is excellent on
  * thin tori, where F ≈ 4 G is nearly quadratic across the tube); regula
- * falsi, then the midpoint, when it is not inside. */
+ * falsi, then the midpoint, when it is not inside.  from_a: that end is a;
+ * sd: model_sqrt() there. */
 static double root_guess(double a, double b, const double fa[3],
-                         const double fb[3])
+                         const double fb[3], int from_a, double sd)
 {
-    int from_a = fabs(fa[0]) <= fabs(fb[0]);
-    double x = from_a ? model_root(a, 1.0, fa, a, b) : model_root(b, -1.0, fb, a, b);
+    double x = from_a ? model_root(a, 1.0, fa, sd, a, b)
+                      : model_root(b, -1.0, fb, sd, a, b);
     if (!(x > a && x < b))
         x = a + (b - a) * (fa[0] / (fa[0] - fb[0]));
     if (!(x > a && x < b))
@@ -270,7 +284,7 @@ static double crit_refine(const torus_line *L, double a, double b, int sa,
                           double fa, double fb, int crit_a, int crit_b,
                           int convex, double fx[3], int *sgn)
 {
-    double x = first_guess(a, b, fa, fb, L->hp, crit_a, crit_b);
+    double x = first_guess(L, a, b, fa, fb, crit_a, crit_b);
     int fell = 0, done;
     *sgn = 0;
     for (int it = 0; it < TORUS_MAX_ITER; it++) {
@@ -356,7 +370,7 @@ static double g_refine(const torus_line *L, double a, double b, int sa,
      * (quadratic convergence, with its own model step for near-double
      * roots) finishes it at less cost than Newton on G in double here,
      * which took ~5 steps (sqrt + division each) on grazing rays */
-    x = model_root(start, start == a ? 1.0 : -1.0, ge, a, b);
+    x = model_root(start, start == a ? 1.0 : -1.0, ge, model_sqrt(ge), a, b);
     if (x > a && x < b)
         return x;
     x = start;
@@ -397,10 +411,20 @@ static void roots_refine(const torus_line *L, int nj, const int ia[],
     double a[RT_TORUS_MAX_HITS], b[RT_TORUS_MAX_HITS];
     double fa[RT_TORUS_MAX_HITS], fb[RT_TORUS_MAX_HITS];
     int fell[RT_TORUS_MAX_HITS], active[RT_TORUS_MAX_HITS], left = nj;
+    double sd[RT_TORUS_MAX_HITS + 2];
+    int have_sd[RT_TORUS_MAX_HITS + 2] = { 0 };
     for (int k = 0; k < nj; k++) {
+        /* the model at the end with the smaller |F|; a point between two
+         * brackets (a critical point between two roots) serves both */
+        int from_a = fabs(val[ia[k]][0]) <= fabs(val[ib[k]][0]);
+        int e = from_a ? ia[k] : ib[k];
+        if (!have_sd[e]) {
+            sd[e] = model_sqrt(val[e]);
+            have_sd[e] = 1;
+        }
         a[k] = pts[ia[k]];
         b[k] = pts[ib[k]];
-        u[k] = root_guess(a[k], b[k], val[ia[k]], val[ib[k]]);
+        u[k] = root_guess(a[k], b[k], val[ia[k]], val[ib[k]], from_a, sd[e]);
         fa[k] = val[ia[k]][0];
         fb[k] = val[ib[k]][0];
         fell[k] = 0;
@@ -438,19 +462,19 @@ static void roots_refine(const torus_line *L, int nj, const int ia[],
  * 1e-31 near the tube, plus ε²|S| for far origins): the tiny difference
  * r² − (distance to the core circle)² that decides a grazing root survives,
  * where a double (or x87) evaluation loses it to cancellation.  Also
- * returns, in double, x, y, z at t (the leading parts), X·c and v (for the
- * derivatives; accurate to ε and ε² absolute). */
+ * returns, in double, x, y, z at t (the leading parts), X·c, and v as
+ * vh + vl (vh early on the chain, ~ε absolute; vh + vl to ~ε²). */
 typedef struct torus_dd {
     double r2h, r2l;             /* r² = r2h + r2l exactly               */
     double oh, ol;               /* 1 + r² to ~ε²                         */
 } torus_dd;
 
 static double torus_f_dd(double t, rt_vec3 S, rt_vec3 c, const torus_dd *K,
-                         rt_vec3 *X, double *xc, double *v)
+                         rt_vec3 *X, double *xc, double *v, double *vlo)
 {
     double px, pxe, py, pye, pz, pze, sx, sxe, sy, sye, sz, sze;
     double lx, ly, lz, ax, axe, ay, aye, az, aze, m, e1, m2, e2, vh, e3, vl;
-    double vn, v2, v2e, w, e4, f;
+    double v2, v2e, w, e4, f;
     px = rt__dd_two_prod(c.x, t, &pxe);
     py = rt__dd_two_prod(c.y, t, &pye);
     pz = rt__dd_two_prod(c.z, t, &pze);
@@ -476,7 +500,6 @@ static double torus_f_dd(double t, rt_vec3 S, rt_vec3 c, const torus_dd *K,
      * top circle: vl is then not small against vh, and vl² counts) */
     v2 = rt__dd_two_sqr(vh, &v2e);
     v2e += vl * (2.0 * vh + vl);
-    vn = vh + vl;
     /* z² − r² */
     w = rt__dd_two_sum(az, -K->r2h, &e4);
     e4 += aze - K->r2l;
@@ -486,7 +509,8 @@ static double torus_f_dd(double t, rt_vec3 S, rt_vec3 c, const torus_dd *K,
     f = v2 + 4.0 * w;
     *X = rt_vec3_make(sx, sy, sz);
     *xc = (sx * c.x + sy * c.y) + sz * c.z;
-    *v = vn;
+    *v = vh;
+    *vlo = vl;
     return f + (v2e + 4.0 * e4);
 }
 
@@ -499,8 +523,8 @@ static double torus_f_dd(double t, rt_vec3 S, rt_vec3 c, const torus_dd *K,
  * near-double root: the start may sit between the two roots of a grazing
  * pair, where F' ~ 0 throws Newton out of the bracket), the step goes to
  * the root of the local quadratic model on the side the sign of F points
- * to; Newton steps follow.  The iteration stops when Newton's predicted
- * next correction, |F''/(2F')| h², is below TORUS_POLISH_TOL |t|.
+ * to; Newton steps follow.  The iteration stops when the error left by
+ * the last (third-order) step is below TORUS_POLISH_TOL |t|.
  * *nrm: the outward normal ∇F/8 = (v x, v y, (v + 2) z)/2 (= ρ ∇G/2 on
  * the surface) at the start point (sub-ulp-of-r steps do not change it). */
 static double polish_t(double t, double ta, double tb, int sa, rt_vec3 S,
@@ -509,11 +533,22 @@ static double polish_t(double t, double ta, double tb, int sa, rt_vec3 S,
     double c2 = (c.x * c.x + c.y * c.y) + c.z * c.z;
     for (int it = 0; it < TORUS_POLISH_ITER; it++) {
         rt_vec3 X;
-        double xc, v, f = torus_f_dd(t, S, c, K, &X, &xc, &v);
-        double f1 = 4.0 * v * xc + 8.0 * X.z * c.z;
+        double xc, vh, vl, f = torus_f_dd(t, S, c, K, &X, &xc, &vh, &vl);
+        double v = vh + vl;
+        /* F' from vh, which comes ~17 cycles before vh + vl on the chain;
+         * its error, 4 |vl X·c| (~ε |c|), is kept below 1/16 of F' (else
+         * F' from vh + vl) and counted in the stop test */
+        double f1 = 4.0 * vh * xc + 8.0 * X.z * c.z, d1 = fabs(4.0 * vl * xc);
         double f2 = 8.0 * xc * xc + 4.0 * v * c2 + 8.0 * c.z * c.z;
         double i1 = 1.0 / f1, h = -f * i1, tn;
-        int model = fabs(f2 * h) > TORUS_NEWTON_QUAD * fabs(f1);
+        int model;
+        if (!(16.0 * d1 <= fabs(f1))) {
+            f1 = 4.0 * v * xc + 8.0 * X.z * c.z;
+            d1 = 0.0;
+            i1 = 1.0 / f1;
+            h = -f * i1;
+        }
+        model = fabs(f2 * h) > TORUS_NEWTON_QUAD * fabs(f1);
         if (it == 0)    /* ∇F/8: on the surface v = 2 (ρ − 1), so this is
                          * ρ ∇G/2 = ((ρ − 1) x, (ρ − 1) y, ρ z), without ρ */
             *nrm = rt_vec3_make(0.5 * v * X.x, 0.5 * v * X.y, (0.5 * v + 1.0) * X.z);
@@ -542,10 +577,14 @@ static double polish_t(double t, double ta, double tb, int sa, rt_vec3 S,
              * nearest double instead of landing a few hundredths of an ulp
              * off, on the wrong side of a half-way point */
             double p = -0.5 * f2 * h * h * i1;
+            /* the error left after this third-order step, from Chebyshev's
+             * error constant: 2 p² / h = |p F'' h / F'| (from F'') and
+             * |F''' h³ / (6 F')| with F''' = 24 (X·c) |c|² */
+            double rest = fabs(h * i1) * ((fabs(p * f2) + fabs(4.0 * xc * c2) * h * h) + 2.0 * d1);
             tn = t + (h + p);
             if (!(tn >= ta && tn <= tb))
                 return t;
-            if (fabs(p) <= TORUS_POLISH_TOL * fabs(tn))
+            if (rest <= TORUS_POLISH_TOL * fabs(tn))
                 return tn;
         } else {
             tn = t + h;
@@ -631,7 +670,9 @@ int rt_torus_hit(double r, const rt_ray *ray, rt_hitinfo hits[RT_TORUS_MAX_HITS]
         lo_is_start = 1;
     }
     if (d.z != 0.0) {
-        double idz = 1.0 / d.z;
+        /* 1 / d.z as |cs| / cs.z: the division need not wait for the
+         * square root (the slack covers the extra rounding) */
+        double idz = sq / cs.z;
         double za = (-(r + TORUS_SLACK) - P0.z) * idz;
         double zb = ((r + TORUS_SLACK) - P0.z) * idz;
         if (za > zb) { double tmp = za; za = zb; zb = tmp; }
@@ -687,7 +728,7 @@ int rt_torus_hit(double r, const rt_ray *ray, rt_hitinfo hits[RT_TORUS_MAX_HITS]
         cp[nc++] = lo;
         L.hp = 0.0;
         if (L.p < 0.0) {
-            double mm = sqrt(-L.p / 6.0);
+            double mm = sqrt(L.p * (-1.0 / 6.0));
             L.hp = 0.5 / L.p;
             if (-mm > lo && -mm < hi) cp[nc++] = -mm;
             if (mm > lo && mm < hi) cp[nc++] = mm;
