@@ -6,6 +6,7 @@
 #include "shading/spawn.h"
 #include "shading/shade.h"
 #include "shading/optics.h"
+#include "core/vector.h"
 
 static double max_channel(rt_color c)
 {
@@ -108,6 +109,20 @@ static void add_light_term(const surface *sf, rt_vec3 sdir, double lambert, rt_c
         if (phong > spec_floor)      /* see RT_SPECULAR_NEGLIGIBLE */
             term = rt_color_add(term, rt_color_scale(mat->specular, pow(phong, mat->shininess)));
     }
+    c->r += light.r * term.r;
+    c->g += light.g * term.g;
+    c->b += light.b * term.b;
+}
+
+/* add_light_term with n·h already worked out (the packet's vector loops). */
+static void add_light_term_phong(const surface *sf, double lambert, double phong,
+                                 rt_color light, rt_color *c)
+{
+    const rt_material *mat = sf->mat;
+    double spec_floor = sf->h.object->mat->spec_floor;
+    rt_color term = rt_color_scale(mat->diffuse, lambert);
+    if (spec_floor < 1 && phong > spec_floor)
+        term = rt_color_add(term, rt_color_scale(mat->specular, pow(phong, mat->shininess)));
     c->r += light.r * term.r;
     c->g += light.g * term.g;
     c->b += light.b * term.b;
@@ -268,6 +283,79 @@ static void shadow_groups(const rt_scene *s, const rt_ray *feeler, const rt_obje
     }
 }
 
+/* The packet's vectors as arrays, x[i], y[i], z[i]. */
+typedef struct vec3s {
+    double x[RT_PACKET_MAX], y[RT_PACKET_MAX], z[RT_PACKET_MAX];
+} vec3s;
+
+/* v[0..n) = rt_vec3_normalize(v[i]): the same operations, in a loop the
+ * compiler vectorizes (src/core/vector.h): a packet's square roots and
+ * divisions side by side instead of one after another. */
+static RT_VECTOR_CLONES void normalize_all(vec3s *v, int n)
+{
+    int i;
+    for (i = 0; i < n; i++) {
+        double k = 1.0 / sqrt(v->x[i] * v->x[i] + v->y[i] * v->y[i] + v->z[i] * v->z[i]);
+        v->x[i] *= k;
+        v->y[i] *= k;
+        v->z[i] *= k;
+    }
+}
+
+/* surface_begin for the hits of a packet: the normals and the view
+ * directions of non-boolean hits normalized all at once, the rest as
+ * surface_begin (rt__closest_finish, rt__hit_to_world: the same numbers). */
+static void surfaces_begin(const rt_scene *s, const rt_ray *rays, rt__closest *found,
+                           const int *hit, int n, surface *sf, rt_color *out, int *live)
+{
+    vec3s nrm, dir;
+    int who[RT_PACKET_MAX], m = 0, i, j;
+    for (i = 0; i < n; i++) {
+        rt__closest *f = &found[i];
+        live[i] = 0;
+        if (!hit[i]) {
+            out[i] = s->background;
+            continue;
+        }
+        if (f->is_boolean) {
+            if ((live[i] = surface_begin(s, &rays[i], f, &sf[i], &out[i])) != 0)
+                out[i] = unlit(s, sf[i].mat);
+            continue;
+        }
+        sf[i].found = f;
+        sf[i].mat = rt__object_material(f->object);
+        if (s->light_count == 0 && opaque_matte(sf[i].mat)) {
+            out[i] = unlit(s, sf[i].mat);
+            continue;
+        }
+        live[i] = 1;
+        out[i] = unlit(s, sf[i].mat);
+        {
+            rt_vec3 n0 = rt__object_normal_out(f->object, f->hit.normal);
+            nrm.x[m] = n0.x; nrm.y[m] = n0.y; nrm.z[m] = n0.z;
+            dir.x[m] = rays[i].dir.x; dir.y[m] = rays[i].dir.y; dir.z[m] = rays[i].dir.z;
+        }
+        who[m++] = i;
+    }
+    normalize_all(&nrm, m);
+    normalize_all(&dir, m);
+    for (j = 0; j < m; j++) {
+        surface *u = &sf[who[j]];
+        rt__closest *f = u->found;
+        /* rt__hit_to_world, in place as rt__closest_finish does */
+        f->hit.point = rt_ray_at(&rays[who[j]], f->hit.t);
+        f->hit.normal = rt_vec3_make(nrm.x[j], nrm.y[j], nrm.z[j]);
+        f->hit.object = f->object;
+        u->h = f->hit;
+        u->d = rt_vec3_make(dir.x[j], dir.y[j], dir.z[j]);
+        u->v = rt_vec3_neg(u->d);
+        u->flipped = rt_vec3_dot(u->h.normal, u->v) < 0;
+        if (u->flipped)
+            u->h.normal = rt_vec3_neg(u->h.normal);
+        u->skip_out = self_skip(f, u->flipped, 1);
+    }
+}
+
 void rt__shade_packet(const rt_scene *s, const rt_ray *rays, int n, int grid_w,
                       rt_color *out, rt__trace *tr)
 {
@@ -278,14 +366,8 @@ void rt__shade_packet(const rt_scene *s, const rt_ray *rays, int n, int grid_w,
     rt__path primary;
     rt__path_init(&primary);
     rt__scene_closest_packet(s, rays, n, grid_w, found, hit, tr);
-    for (i = 0; i < n; i++) {
-        tr->stats.primary_rays++;
-        live[i] = 0;
-        if (!hit[i])
-            out[i] = s->background;
-        else if ((live[i] = surface_begin(s, &rays[i], &found[i], &sf[i], &out[i])) != 0)
-            out[i] = unlit(s, sf[i].mat);
-    }
+    tr->stats.primary_rays += (uint64_t)n;
+    surfaces_begin(s, rays, found, hit, n, sf, out, live);
     if (s->bvh.node_count < RT_SHADOW_PACKET_MIN_NODES || s->light_buffers.per_light != NULL) {
         for (i = 0; i < n; i++)
             if (live[i])
@@ -300,21 +382,52 @@ void rt__shade_packet(const rt_scene *s, const rt_ray *rays, int n, int grid_w,
         rt_ray feeler[RT_PACKET_MAX];
         const rt_object *skip[RT_PACKET_MAX];
         rt_color light[RT_PACKET_MAX];
-        rt_vec3 sdir[RT_PACKET_MAX];
+        vec3s to, sdir, half;
         double lambert[RT_PACKET_MAX];
-        int who[RT_PACKET_MAX], blocked[RT_PACKET_MAX], m = 0, j;
+        int who[RT_PACKET_MAX], cand[RT_PACKET_MAX], blocked[RT_PACKET_MAX], c = 0, m = 0, j;
+        /* feeler_make for every live surface, the directions to the light
+         * normalized all at once */
         for (i = 0; i < n; i++) {
-            if (!live[i] || !feeler_make(&rays[i], &sf[i], L, &feeler[m], &sdir[m], &lambert[m]))
+            rt_vec3 t;
+            if (!live[i])
                 continue;
-            skip[m] = sf[i].skip_out;
-            light[m] = L->color;
-            who[m++] = i;
+            t = rt_vec3_sub(L->position, sf[i].h.point);
+            to.x[c] = sdir.x[c] = t.x;
+            to.y[c] = sdir.y[c] = t.y;
+            to.z[c] = sdir.z[c] = t.z;
+            cand[c++] = i;
+        }
+        {
+            normalize_all(&sdir, c);
+            for (j = 0; j < c; j++) {
+                const surface *u = &sf[cand[j]];
+                rt_vec3 sd = rt_vec3_make(sdir.x[j], sdir.y[j], sdir.z[j]);
+                rt_vec3 t = rt_vec3_make(to.x[j], to.y[j], to.z[j]);
+                double lam = rt_vec3_dot(u->h.normal, sd);
+                if (!(lam > 0))
+                    continue;
+                feeler[m].start = rt__spawn_origin(&rays[cand[j]], &u->h, t);
+                feeler[m].dir = rt_vec3_sub(L->position, feeler[m].start);
+                lambert[m] = lam;
+                /* the Blinn–Phong halfway vector sdir + v, normalized below */
+                half.x[m] = sd.x + u->v.x;
+                half.y[m] = sd.y + u->v.y;
+                half.z[m] = sd.z + u->v.z;
+                skip[m] = u->skip_out;
+                light[m] = L->color;
+                who[m++] = cand[j];
+            }
         }
         tr->stats.shadow_rays += (uint64_t)m;
         shadow_groups(s, feeler, skip, sf, who, m, tr, light, blocked);
+        normalize_all(&half, m);
         for (j = 0; j < m; j++)
-            if (!blocked[j])
-                add_light_term(&sf[who[j]], sdir[j], lambert[j], light[j], &out[who[j]]);
+            if (!blocked[j]) {
+                const surface *u = &sf[who[j]];
+                double phong = u->h.normal.x * half.x[j] + u->h.normal.y * half.y[j] +
+                               u->h.normal.z * half.z[j];
+                add_light_term_phong(u, lambert[j], phong, light[j], &out[who[j]]);
+            }
     }
     for (i = 0; i < n; i++)
         if (live[i])
