@@ -361,20 +361,15 @@ void rt__shade_packet(const rt_scene *s, const rt_ray *rays, int n, int grid_w,
 {
     rt__closest found[RT_PACKET_MAX];
     surface sf[RT_PACKET_MAX];
-    int hit[RT_PACKET_MAX], live[RT_PACKET_MAX], i;
+    int hit[RT_PACKET_MAX], live[RT_PACKET_MAX], feeler_packets, i;
     size_t l;
     rt__path primary;
     rt__path_init(&primary);
     rt__scene_closest_packet(s, rays, n, grid_w, found, hit, tr);
     tr->stats.primary_rays += (uint64_t)n;
     surfaces_begin(s, rays, found, hit, n, sf, out, live);
-    if (s->bvh.node_count < RT_SHADOW_PACKET_MIN_NODES || s->light_buffers.per_light != NULL) {
-        for (i = 0; i < n; i++)
-            if (live[i])
-                out[i] = surface_end(s, &rays[i], &sf[i], shade_local(s, &rays[i], &sf[i], tr),
-                                     &primary, tr);
-        return;
-    }
+    feeler_packets = s->bvh.node_count >= RT_SHADOW_PACKET_MIN_NODES &&
+                     s->light_buffers.per_light == NULL;
     /* one light at a time, the feelers of the whole packet together; each
      * surface adds its lights in the same order as shade_local */
     for (l = 0; l < s->light_count; l++) {
@@ -419,7 +414,11 @@ void rt__shade_packet(const rt_scene *s, const rt_ray *rays, int n, int grid_w,
             }
         }
         tr->stats.shadow_rays += (uint64_t)m;
-        shadow_groups(s, feeler, skip, sf, who, m, tr, light, blocked);
+        if (feeler_packets)
+            shadow_groups(s, feeler, skip, sf, who, m, tr, light, blocked);
+        else            /* light buffers, or a tree too small for packets */
+            for (j = 0; j < m; j++)
+                blocked[j] = rt__scene_shadow_light(s, &feeler[j], l, skip[j], tr, &light[j]);
         normalize_all(&half, m);
         for (j = 0; j < m; j++)
             if (!blocked[j]) {
