@@ -342,16 +342,24 @@ static void surfaces_begin(const rt_scene *s, const rt_ray *rays, rt__closest *f
     for (j = 0; j < m; j++) {
         surface *u = &sf[who[j]];
         rt__closest *f = u->found;
-        /* rt__hit_to_world, in place as rt__closest_finish does */
-        f->hit.point = rt_ray_at(&rays[who[j]], f->hit.t);
-        f->hit.normal = rt_vec3_make(nrm.x[j], nrm.y[j], nrm.z[j]);
+        /* rt__hit_to_world, in place as rt__closest_finish does, and the
+         * copy field by field from registers (a whole-struct copy right
+         * after these stores would reload them: store-forwarding stalls) */
+        rt_vec3 P = rt_ray_at(&rays[who[j]], f->hit.t);
+        rt_vec3 N = rt_vec3_make(nrm.x[j], nrm.y[j], nrm.z[j]);
+        rt_vec3 d = rt_vec3_make(dir.x[j], dir.y[j], dir.z[j]), v = rt_vec3_neg(d);
+        f->hit.point = P;
+        f->hit.normal = N;
         f->hit.object = f->object;
-        u->h = f->hit;
-        u->d = rt_vec3_make(dir.x[j], dir.y[j], dir.z[j]);
-        u->v = rt_vec3_neg(u->d);
-        u->flipped = rt_vec3_dot(u->h.normal, u->v) < 0;
-        if (u->flipped)
-            u->h.normal = rt_vec3_neg(u->h.normal);
+        u->h.t = f->hit.t;
+        u->h.is_entering = f->hit.is_entering;
+        u->h.surface = f->hit.surface;
+        u->h.object = f->object;
+        u->h.point = P;
+        u->d = d;
+        u->v = v;
+        u->flipped = rt_vec3_dot(N, v) < 0;
+        u->h.normal = u->flipped ? rt_vec3_neg(N) : N;
         u->skip_out = self_skip(f, u->flipped, 1);
     }
 }
