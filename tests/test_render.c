@@ -74,6 +74,104 @@ static void render_block_one_samples_every_pixel_centre(void **state)
     rt_scene_destroy(s);
 }
 
+/* A scene big enough for the packets (camera-ray packets, their vector leaf
+ * loops and packet shading; feeler packets without light buffers, or light
+ * buffers with few objects): n similarity spheres (every fourth of glass,
+ * every fifth a mirror) over a tilted floor, `lights` lights. */
+static rt_scene *packet_scene(int n, int lights)
+{
+    rt_scene *s = NULL;
+    rt_material glass, mirror, matte;
+    uint64_t r = 12345;
+    int i;
+    rt_material_init(&glass);
+    glass.transparency = rt_color_make(0.8, 0.9, 0.7);
+    glass.ior = 1.5;
+    rt_material_init(&mirror);
+    mirror.reflectivity = rt_color_make(0.5, 0.5, 0.5);
+    rt_material_init(&matte);
+    matte.specular = rt_color_make(0.5, 0.5, 0.5);
+    matte.shininess = 30;
+    assert_int_equal(rt_scene_create(&s), RT_OK);
+    for (i = 0; i < n; i++) {
+        rt_object *o = NULL;
+        double u[4], k;
+        rt_mat4 t, sc, m;
+        int a;
+        for (a = 0; a < 4; a++) {
+            r = r * 6364136223846793005ULL + 1442695040888963407ULL;
+            u[a] = (double)(r >> 11) / 9007199254740992.0;
+        }
+        k = 0.05 + 0.4 * u[3];
+        t = rt_mat4_translate(rt_vec3_make(8 * u[0] - 4, 6 * u[1] - 3, -6 * u[2]));
+        sc = rt_mat4_scale(rt_vec3_make(k, k, k));
+        m = rt_mat4_mul(&t, &sc);
+        assert_int_equal(rt_object_create_sphere(&o), RT_OK);
+        assert_int_equal(rt_object_set_transform(o, &m), RT_OK);
+        assert_int_equal(rt_object_set_material(o, i % 4 == 0 ? &glass : i % 5 == 0 ? &mirror
+                                                                            : &matte), RT_OK);
+        assert_int_equal(rt_scene_add_object(s, o), RT_OK);
+    }
+    {
+        rt_object *p = NULL;
+        rt_mat4 down = rt_mat4_translate(rt_vec3_make(0, 0, -7));
+        rt_mat4 tilt = rt_mat4_rotate(rt_vec3_make(1, 0, 0), 0.3), m = rt_mat4_mul(&tilt, &down);
+        assert_int_equal(rt_object_create_plane(&p), RT_OK);
+        assert_int_equal(rt_object_set_transform(p, &m), RT_OK);
+        assert_int_equal(rt_scene_add_object(s, p), RT_OK);
+    }
+    assert_int_equal(rt_scene_set_background(s, rt_color_make(0.1, 0.2, 0.3)), RT_OK);
+    for (i = 0; i < lights; i++) {
+        rt_light l = {{-5 + 10.0 * i, 6, 8}, {0.7, 0.8, 0.9}};
+        assert_int_equal(rt_scene_add_light(s, &l), RT_OK);
+    }
+    assert_int_equal(rt_scene_commit(s), RT_OK);
+    return s;
+}
+
+/* The render traces camera rays in packets and shades them together; every
+ * pixel must be what rt_shade gives its ray alone, bit for bit (as float). */
+static void render_of_packet_scenes_equals_rt_shade_per_pixel(void **state)
+{
+    enum { W = 97, H = 61 };
+    static const int sizes[][2] = { { 400, 2 }, { 40, 2 }, { 400, 0 } };
+    float *img = malloc(W * H * 3 * sizeof *img);
+    int k, block;
+    (void)state;
+    assert_non_null(img);
+    for (k = 0; k < 3; k++) {
+        rt_scene *s = packet_scene(sizes[k][0], sizes[k][1]);
+        rt_camera cam;
+        assert_int_equal(rt_camera_look_at(&cam, rt_vec3_make(0.3, 0.2, 9), rt_vec3_make(0, 0, -3),
+                                           rt_vec3_make(0, 1, 0), 50, (double)W / H), RT_OK);
+        for (block = 1; block <= 3; block += 2) {
+            rt_render_options o;
+            long lit = 0;
+            int x, y;
+            rt_render_options_init(&o, W, H);
+            o.block_size = block;
+            assert_int_equal(rt_render(s, &cam, &o, img), RT_OK);
+            for (y = 0; y < H; y += block)
+                for (x = 0; x < W; x += block) {
+                    /* the block's ray goes through its centre */
+                    double cx = x + 0.5 * block, cy = y + 0.5 * block;
+                    rt_ray r = rt_camera_ray(&cam, W, H, cx, cy);
+                    rt_color c;
+                    const float *p = &img[(y * W + x) * 3];
+                    assert_int_equal(rt_shade(s, &r, &c), RT_OK);
+                    if (p[0] != (float)c.r || p[1] != (float)c.g || p[2] != (float)c.b)
+                        fail_msg("scene %d block %d pixel (%d, %d): (%.9g %.9g %.9g), rt_shade "
+                                 "(%.9g %.9g %.9g)", k, block, x, y, p[0], p[1], p[2], c.r, c.g,
+                                 c.b);
+                    lit += c.r != 0.1 || c.g != 0.2 || c.b != 0.3;   /* not the background */
+                }
+            assert_true(lit > W * H / (4 * block * block));   /* objects in view */
+        }
+        rt_scene_destroy(s);
+    }
+    free(img);
+}
+
 static void render_regions_compose_to_the_whole_image(void **state)
 {
     enum { W = 41, H = 29 };
@@ -304,6 +402,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(render_fills_whole_blocks_with_one_colour),
         cmocka_unit_test(render_block_one_samples_every_pixel_centre),
+        cmocka_unit_test(render_of_packet_scenes_equals_rt_shade_per_pixel),
         cmocka_unit_test(render_regions_compose_to_the_whole_image),
         cmocka_unit_test(render_region_leaves_other_pixels_untouched),
         cmocka_unit_test(render_region_only_fills_a_buffer_of_the_region),
