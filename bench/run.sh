@@ -43,7 +43,10 @@ done
 if [ "$quick" = 1 ]; then
   W=480 H=270 NS="100 1000 10000" SHADOW_N=1000 SCALE_NS="1 10 100 1000 10000" SW=240 SH=135
 else
-  W=1920 H=1080 NS="100 10000 1000000" SHADOW_N=10000 SCALE_NS="1 10 100 1000 10000 100000 1000000" SW=960 SH=540
+  # the scaling table at the 1920x1080 too (it was 960x540 to save a
+  # minute: a frame's memory traffic at 10^6 is then spread over 4x fewer rays,
+  # which made the per-ray growth 5.98 against 4.37 at 1920x1080 in one run)
+  W=1920 H=1080 NS="100 10000 1000000" SHADOW_N=10000 SCALE_NS="1 10 100 1000 10000 100000 1000000" SW=1920 SH=1080
 fi
 TO=${RT_BENCH_TIMEOUT:-900}   # hard cap per program invocation, seconds
 
