@@ -33,4 +33,15 @@
 #  define RT_VECTOR_CLONES
 #endif
 
+/* Before a short fixed-length loop over the lanes of one item (a 4-float
+ * box row) inside a loop over items: gcc 12 unrolls such a loop completely
+ * before it vectorizes, and then finds the resulting scalar selects
+ * "unprofitable" to pack; kept as a loop it becomes one vector operation
+ * (clang does either way).  Nothing on compilers without the pragma. */
+#if defined(__clang__) || (defined(__GNUC__) && __GNUC__ >= 8)
+#  define RT_LANE_LOOP _Pragma("GCC unroll 1")
+#else
+#  define RT_LANE_LOOP
+#endif
+
 #endif

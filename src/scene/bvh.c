@@ -26,11 +26,13 @@
 #  include <unistd.h>
 #endif
 #include <float.h>
+#include <stddef.h>
 #include <string.h>
 #if defined(__linux__)
 #  include <sys/mman.h>
 #endif
 #include "scene/bvh.h"
+#include "core/vector.h"
 
 #define BINS 16
 /* SAH cost of a node visit relative to one sphere test (the costs given to
@@ -75,9 +77,21 @@ typedef rt__bvh_prim prim;
 
 typedef struct box3 { float lo[3], hi[3]; } box3;
 
+/* A bin's box as two 4-float rows, so that growing it by an item is one
+ * 4-lane min and one 4-lane max (gcc and clang turn the 4-lane selects of
+ * bin_grow into minps/maxps; over 3 lanes they stay scalar).  The item's
+ * 32 bytes are lo[3], hi[3], id, cost: lo holds bytes 0..15 of the prim
+ * (lo[0..2], then hi[0] as a dead lane) and hi bytes 8..23 (lo[2] as a
+ * dead lane, then hi[0..2]), so every lane is a box coordinate, never the
+ * id's bits.  The box is lo[0..2] and hi[1..3]. */
+typedef struct bin_box { float lo[4], hi[4]; } bin_box;
+/* (the layout bins_add reads the prims by: fails to compile otherwise) */
+typedef char prim_layout_check[offsetof(prim, hi) == 3 * sizeof(float) &&
+                               offsetof(prim, id) == 6 * sizeof(float) ? 1 : -1];
+
 /* The bins of all three axes. */
 typedef struct bins {
-    box3 box[3][BINS];
+    bin_box box[3][BINS];
     double cost[3][BINS];
     size_t n[3][BINS];
 } bins;
@@ -104,6 +118,27 @@ static void box_grow(box3 *b, const float *lo, const float *hi)
         b->hi[a] = hi[a] > b->hi[a] ? hi[a] : b->hi[a];
     }
 }
+
+static void bin_empty(bin_box *b)
+{
+    int a;
+    for (a = 0; a < 4; a++) { b->lo[a] = INFINITY; b->hi[a] = -INFINITY; }
+}
+
+/* (the selects of box_grow over 4 lanes; a NaN side leaves the box as it
+ * was, as there) */
+static void bin_grow(bin_box *restrict b, const float *restrict lo, const float *restrict hi)
+{
+    int a;
+    RT_LANE_LOOP
+    for (a = 0; a < 4; a++) {
+        b->lo[a] = lo[a] < b->lo[a] ? lo[a] : b->lo[a];
+        b->hi[a] = hi[a] > b->hi[a] ? hi[a] : b->hi[a];
+    }
+}
+
+/* b grown by bin box g */
+static void box_grow_bin(box3 *b, const bin_box *g) { box_grow(b, g->lo, g->hi + 1); }
 
 static double box_area(const box3 *b)
 {
@@ -158,8 +193,11 @@ static void centroid(const prim *p, float c[3])
 static int bin_of(float c, float lo, float scale)
 {
     float f = (c - lo) * scale;
-    /* compare before converting: a NaN or huge f has no int value */
-    return !(f >= 0) ? 0 : f >= BINS ? BINS - 1 : (int)f;
+    /* clamp before converting: a NaN or huge f has no int value (float
+     * selects: no branch) */
+    f = f >= 0 ? f : 0;
+    f = f < BINS - 1 ? f : BINS - 1;
+    return (int)f;
 }
 
 /* Per-axis bin scales over the centroid box (0: the axis cannot split). */
@@ -179,7 +217,7 @@ static void bins_empty(bins *B)
     int a, k;
     for (a = 0; a < 3; a++)
         for (k = 0; k < BINS; k++) {
-            box_empty(&B->box[a][k]);
+            bin_empty(&B->box[a][k]);
             B->cost[a][k] = 0;
             B->n[a][k] = 0;
         }
@@ -192,15 +230,17 @@ static void bins_add(bins *B, const prim *p, size_t n, const box3 *cbox, const f
 {
     size_t i;
     for (i = 0; i < n; i++) {
-        float c[3];
+        float c[3], lo[4], hi[4];
         int a;
         centroid(&p[i], c);
+        memcpy(lo, (const char *)&p[i], sizeof lo);
+        memcpy(hi, (const char *)&p[i] + 2 * sizeof(float), sizeof hi);
         for (a = 0; a < 3; a++) {
             int k = bin_of(c[a], cbox->lo[a], scale[a]);
             B->n[a][k]++;
             if (!unit_costs)
                 B->cost[a][k] += p[i].cost;
-            box_grow(&B->box[a][k], p[i].lo, p[i].hi);
+            bin_grow(&B->box[a][k], lo, hi);
         }
     }
 }
@@ -221,7 +261,7 @@ static void bins_merge(bins *into, const bins *from)
     int a, k;
     for (a = 0; a < 3; a++)
         for (k = 0; k < BINS; k++) {
-            box_grow(&into->box[a][k], from->box[a][k].lo, from->box[a][k].hi);
+            bin_grow(&into->box[a][k], from->box[a][k].lo, from->box[a][k].hi);
             into->cost[a][k] += from->cost[a][k];
             into->n[a][k] += from->n[a][k];
         }
@@ -256,14 +296,14 @@ static void choose_split(const bins *B, const box3 *box, size_t n, int depth, do
             box_empty(&acc);
             left_cost[0] = 0;
             for (j = 0; j < m - 1; j++) {
-                box_grow(&acc, B->box[a][at[j]].lo, B->box[a][at[j]].hi);
+                box_grow_bin(&acc, &B->box[a][at[j]]);
                 left_area[j] = box_area(&acc);
                 left_cost[j] = (j > 0 ? left_cost[j - 1] : 0) + B->cost[a][at[j]];
             }
             box_empty(&acc);
             for (j = m - 1; j > 0; j--) {
                 double cost;
-                box_grow(&acc, B->box[a][at[j]].lo, B->box[a][at[j]].hi);
+                box_grow_bin(&acc, &B->box[a][at[j]]);
                 rc += B->cost[a][at[j]];
                 cost = traverse +
                        (left_area[j - 1] * left_cost[j - 1] + box_area(&acc) * rc) / area;
@@ -279,8 +319,7 @@ static void choose_split(const bins *B, const box3 *box, size_t n, int depth, do
         box_empty(&s->lbox);
         box_empty(&s->rbox);
         for (k = 0; k < BINS; k++)
-            box_grow(k < s->bin ? &s->lbox : &s->rbox, B->box[s->axis][k].lo,
-                     B->box[s->axis][k].hi);
+            box_grow_bin(k < s->bin ? &s->lbox : &s->rbox, &B->box[s->axis][k]);
     }
     if (n <= RT_BVH_MAX_LEAF && (!(best < leaf_cost) || depth >= RT_BVH_MAX_DEPTH / 2)) {
         s->axis = -1;
