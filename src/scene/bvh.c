@@ -224,23 +224,41 @@ static void bins_empty(bins *B)
 }
 
 /* (with unit costs the cost sums are the counts: filled in by bins_costs,
- * saving the binning loop a chain of additions) */
-static void bins_add(bins *B, const prim *p, size_t n, const box3 *cbox, const float scale[3],
-                     int unit_costs)
+ * saving the binning loop a chain of additions.  The centres and bin
+ * numbers are those of centroid and bin_of, bit for bit, worked out for
+ * the three axes at once over the item's two bin rows: lane a of the
+ * centre is lo[a] and hi[a + 1] (lane 3, lo's hi[0] with hi's lo[2], is a
+ * dead lane of real coordinates, scaled by 0 into bin 0).) */
+static void bins_add(bins *restrict B, const prim *restrict p, size_t n, const box3 *cbox,
+                     const float scale[3], int unit_costs)
 {
+    float clo[4], sc[4];
     size_t i;
+    int a;
+    for (a = 0; a < 3; a++) {
+        clo[a] = cbox->lo[a];
+        sc[a] = scale[a];
+    }
+    clo[3] = sc[3] = 0;
     for (i = 0; i < n; i++) {
-        float c[3], lo[4], hi[4];
-        int a;
-        centroid(&p[i], c);
+        float lo[4], hi[4], f[4];
+        int k[4];
         memcpy(lo, (const char *)&p[i], sizeof lo);
         memcpy(hi, (const char *)&p[i] + 2 * sizeof(float), sizeof hi);
+        RT_LANE_LOOP
+        for (a = 0; a < 4; a++) {
+            float c = 0.5f * lo[a] + 0.5f * hi[(a + 1) & 3], g = (c - clo[a]) * sc[a];
+            g = g >= 0 ? g : 0;
+            f[a] = g < BINS - 1 ? g : BINS - 1;
+        }
+        RT_LANE_LOOP
+        for (a = 0; a < 4; a++)
+            k[a] = (int)f[a];
         for (a = 0; a < 3; a++) {
-            int k = bin_of(c[a], cbox->lo[a], scale[a]);
-            B->n[a][k]++;
+            B->n[a][k[a]]++;
             if (!unit_costs)
-                B->cost[a][k] += p[i].cost;
-            bin_grow(&B->box[a][k], lo, hi);
+                B->cost[a][k[a]] += p[i].cost;
+            bin_grow(&B->box[a][k[a]], lo, hi);
         }
     }
 }
