@@ -137,6 +137,18 @@ static void bin_grow(bin_box *restrict b, const float *restrict lo, const float 
     }
 }
 
+/* The area of bin box b (box_area's arithmetic, on lo[0..2], hi[1..3]). */
+static double bin_area(const bin_box *b)
+{
+    double d[3];
+    int a;
+    for (a = 0; a < 3; a++) {
+        d[a] = (double)b->hi[a + 1] - (double)b->lo[a];
+        if (!(d[a] > 0)) d[a] = 0;
+    }
+    return d[0] * d[1] + d[1] * d[2] + d[2] * d[0];
+}
+
 /* b grown by bin box g */
 static void box_grow_bin(box3 *b, const bin_box *g) { box_grow(b, g->lo, g->hi + 1); }
 
@@ -305,26 +317,26 @@ static void choose_split(const bins *B, const box3 *box, size_t n, int depth, do
         for (a = 0; a < 3; a++) {
             int at[BINS], m = 0, j;
             double left_area[BINS], left_cost[BINS], rc = 0;
-            box3 acc;
+            bin_box acc;   /* (the sweeps grow 4-lane rows, as bins_add) */
             for (k = 0; k < BINS; k++)
                 if (B->n[a][k] > 0)
                     at[m++] = k;
             if (m < 2)
                 continue;
-            box_empty(&acc);
+            bin_empty(&acc);
             left_cost[0] = 0;
             for (j = 0; j < m - 1; j++) {
-                box_grow_bin(&acc, &B->box[a][at[j]]);
-                left_area[j] = box_area(&acc);
+                bin_grow(&acc, B->box[a][at[j]].lo, B->box[a][at[j]].hi);
+                left_area[j] = bin_area(&acc);
                 left_cost[j] = (j > 0 ? left_cost[j - 1] : 0) + B->cost[a][at[j]];
             }
-            box_empty(&acc);
+            bin_empty(&acc);
             for (j = m - 1; j > 0; j--) {
                 double cost;
-                box_grow_bin(&acc, &B->box[a][at[j]]);
+                bin_grow(&acc, B->box[a][at[j]].lo, B->box[a][at[j]].hi);
                 rc += B->cost[a][at[j]];
                 cost = traverse +
-                       (left_area[j - 1] * left_cost[j - 1] + box_area(&acc) * rc) / area;
+                       (left_area[j - 1] * left_cost[j - 1] + bin_area(&acc) * rc) / area;
                 if (cost < best) {
                     best = cost;
                     s->axis = a;
