@@ -579,6 +579,7 @@ typedef struct task {
     int depth;
     double traverse;         /* the SAH cost of a node visit                  */
     size_t slice;            /* where its nodes go in the scratch array       */
+    int in_spare;            /* its prims were left in the spare buffer       */
     rt__bvh_node *nodes;     /* its slice of the scratch array (2n - 1 fit)   */
     size_t node_count;       /* local indices; leaves index the prims          */
 } task;
@@ -810,7 +811,9 @@ typedef struct builder {
     size_t *order;           /* tasks, biggest first                            */
     chunk *chunks;
     pool pool;
-    /* the top node being split (read by the chunk jobs) */
+    /* the top node being split (read by the chunk jobs): its prims are in
+     * src and go to dst, the other buffer */
+    prim *src, *dst;
     size_t first, count, left_total;
     box3 cbox;
     float scale[3];
@@ -842,7 +845,7 @@ static void bin_job(void *arg, size_t c)
     builder *b = (builder *)arg;
     chunk *ch = &b->chunks[c];
     bins_empty(&ch->B);
-    bins_add(&ch->B, b->prims + b->first + c * CHUNK_PRIMS, chunk_len(b, c), &b->cbox, b->scale,
+    bins_add(&ch->B, b->src + b->first + c * CHUNK_PRIMS, chunk_len(b, c), &b->cbox, b->scale,
              b->unit);
 }
 
@@ -852,31 +855,37 @@ static void partition_job(void *arg, size_t c)
     chunk *ch = &b->chunks[c];
     box_empty(&ch->lc);
     box_empty(&ch->rc);
-    ch->left = partition(b->prims + b->first + c * CHUNK_PRIMS, chunk_len(b, c), &b->s, &b->cbox,
+    ch->left = partition(b->src + b->first + c * CHUNK_PRIMS, chunk_len(b, c), &b->s, &b->cbox,
                          b->scale, &ch->lc, &ch->rc);
 }
 
-/* Chunk c's left part and right part to their places in spare: all the
- * chunks' left parts in chunk order, then all their right parts. */
+/* Chunk c's left part and right part to their places in dst: all the
+ * chunks' left parts in chunk order, then all their right parts (the
+ * children are split from there: the buffers swap roles at each level of
+ * the top instead of copying back). */
 static void gather_job(void *arg, size_t c)
 {
     builder *b = (builder *)arg;
     const chunk *ch = &b->chunks[c];
-    const prim *src = b->prims + b->first + c * CHUNK_PRIMS;
+    const prim *src = b->src + b->first + c * CHUNK_PRIMS;
+    prim *dst = b->dst + b->first;
     size_t len = chunk_len(b, c), lpos = 0, rpos = b->left_total, k;
     for (k = 0; k < c; k++) {
         lpos += b->chunks[k].left;
         rpos += chunk_len(b, k) - b->chunks[k].left;
     }
-    memcpy(b->spare + lpos, src, ch->left * sizeof *src);
-    memcpy(b->spare + rpos, src + ch->left, (len - ch->left) * sizeof *src);
+    memcpy(dst + lpos, src, ch->left * sizeof *src);
+    memcpy(dst + rpos, src + ch->left, (len - ch->left) * sizeof *src);
 }
 
-static void copy_back_job(void *arg, size_t c)
+/* Task j's prims back from spare, where the top left them, before any
+ * task writes nodes over spare. */
+static void copy_back_job(void *arg, size_t j)
 {
     builder *b = (builder *)arg;
-    size_t start = c * CHUNK_PRIMS;
-    memcpy(b->prims + b->first + start, b->spare + start, chunk_len(b, c) * sizeof *b->prims);
+    const task *t = &b->tasks[j];
+    if (t->in_spare)
+        memcpy(b->prims + t->first, b->spare + t->first, t->n * sizeof *b->prims);
 }
 
 static void task_job(void *arg, size_t j)
@@ -912,10 +921,12 @@ static size_t new_top(builder *b)
     return b->top_count++;
 }
 
-/* The top over prims[first .. first+n); returns 0 when out of memory. */
+/* The top over [first .. first+n) of prims (in_spare: of spare); returns 0
+ * when out of memory. */
 static int build_top(builder *b, size_t first, size_t n, const box3 *box, const box3 *cbox,
-                     int depth)
+                     int depth, int in_spare)
 {
+    prim *src = in_spare ? b->spare : b->prims;
     size_t id = new_top(b), mid, c, nc = chunks_of(n);
     box3 lb, rb, lc, rc;
     if (id == (size_t)-1)
@@ -943,9 +954,12 @@ static int build_top(builder *b, size_t first, size_t n, const box3 *box, const 
         t->slice = 2 * first + id;
         t->traverse = b->traverse;
         t->node_count = 0;
+        t->in_spare = in_spare;
         b->top[id].task = b->task_count++;
         return 1;
     }
+    b->src = src;
+    b->dst = in_spare ? b->prims : b->spare;
     b->first = first;
     b->count = n;
     b->cbox = *cbox;
@@ -961,8 +975,8 @@ static int build_top(builder *b, size_t first, size_t n, const box3 *box, const 
         mid = n / 2;
         box_empty(&lb);
         box_empty(&rb);
-        bounds_of(b->prims + first, mid, &lb, &lc);
-        bounds_of(b->prims + first + mid, n - mid, &rb, &rc);
+        bounds_of(src + first, mid, &lb, &lc);
+        bounds_of(src + first + mid, n - mid, &rb, &rc);
     } else {
         pool_run(&b->pool, partition_job, b, nc);
         mid = 0;
@@ -973,17 +987,17 @@ static int build_top(builder *b, size_t first, size_t n, const box3 *box, const 
         }
         b->left_total = mid;
         pool_run(&b->pool, gather_job, b, nc);
-        pool_run(&b->pool, copy_back_job, b, nc);
+        in_spare = !in_spare;
         lb = b->s.lbox;
         rb = b->s.rbox;
     }
     b->top[id].node.count = 0;
     b->top[id].node.axis = (uint16_t)b->s.axis;
     set_box(&b->top[id].node, box);
-    if (!build_top(b, first, mid, &lb, &lc, depth + 1))
+    if (!build_top(b, first, mid, &lb, &lc, depth + 1, in_spare))
         return 0;
     b->top[id].node.index = (uint32_t)b->top_count;
-    return build_top(b, first + mid, n - mid, &rb, &rc, depth + 1);
+    return build_top(b, first + mid, n - mid, &rb, &rc, depth + 1, in_spare);
 }
 
 static void free_builder(builder *b)
@@ -1070,8 +1084,10 @@ rt_status rt__bvh_build_prims(rt__bvh *bvh, rt__bvh_prim *prims, size_t n, int t
         box_grow(&cbox, b.chunks[c].cbox.lo, b.chunks[c].cbox.hi);
         b.unit &= b.chunks[c].unit;
     }
-    if (!build_top(&b, 0, n, &box, &cbox, 0))
+    if (!build_top(&b, 0, n, &box, &cbox, 0, 0))
         goto fail;
+    /* (before the scratch array moves or gets nodes) */
+    pool_run(&b.pool, copy_back_job, &b, b.task_count);
     b.order = rt__realloc_array(NULL, b.task_count, sizeof *b.order);
     /* (the slices reach 2n + top_count: see build_top) */
     out = rt__realloc_array(b.scratch, 2 * n + b.top_count, sizeof *out);

@@ -45,7 +45,8 @@ RT_INTERNAL void rt__bvh_prim_set(rt__bvh_prim *p, const rt_box *box, uint32_t i
  * left in leaf order: the leaves' item indices index that order (no items
  * array is made: bvh->items is NULL).  The tree does not depend on the
  * number of threads.  On failure (out of memory) *bvh is empty and the
- * prims are in some order. */
+ * prims' contents are unspecified (some may be lost: the top of the tree
+ * moves them between the array and a scratch buffer). */
 RT_INTERNAL rt_status rt__bvh_build_prims(rt__bvh *bvh, rt__bvh_prim *prims, size_t n,
                                           int threads);
 /* The same over boxes[0..n): costs[i] is the cost of item i (NULL: all
