@@ -781,6 +781,16 @@ static void pool_stop(pool *P)
     P->threads = 1;
 }
 
+void rt__bvh_parallel(int threads, void (*fn)(void *arg, size_t job), void *arg, size_t jobs)
+{
+    pool P;
+    P.threads = 1;
+    if (jobs > 1)
+        pool_start(&P, threads);
+    pool_run(&P, fn, arg, jobs);
+    pool_stop(&P);
+}
+
 /* ---- the whole build --------------------------------------------------------- */
 
 /* A node of the top: an inner node, or (task != NONE) a task's subtree. */

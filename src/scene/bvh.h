@@ -61,6 +61,13 @@ RT_INTERNAL rt_status rt__bvh_build_threads(rt__bvh *bvh, const rt_box *boxes, c
  * (a first touch of a 4 KiB page costs ~12 us on the benchmark machine, a
  * 2 MiB page about as much: 64 MiB touched in 0.23 s against 0.004 s). */
 RT_INTERNAL void *rt__bvh_alloc_large(size_t count, size_t size);
+/* fn(arg, j) for every j < jobs, on at most `threads` threads (0: one per
+ * online core; the caller's thread among them), in no particular order;
+ * returns when all are done.  A thread the system refuses only costs
+ * speed.  For the commit's pass over the objects, which the builder's
+ * worker pool does not exist for yet. */
+RT_INTERNAL void rt__bvh_parallel(int threads, void (*fn)(void *arg, size_t job), void *arg,
+                                  size_t jobs);
 RT_INTERNAL void rt__bvh_release(rt__bvh *bvh);
 /* A leaf-less node holding `box` rounded outward (infinite sides stay
  * infinite), for a single slab test with rt__bvh_enter. */

@@ -348,10 +348,39 @@ static rt_status build_light_buffers(rt_scene *s)
     return st;
 }
 
-/* Commit in one pass over the objects, in the order they were made (in
+/* The bounds pass of commit, BOUNDS_CHUNK objects a job (run on the build
+ * threads: the bounds, their rounding to floats and the condition numbers
+ * were ~2/3 of a single pass over 10^6 objects, the material merging,
+ * which cannot be split, the rest).  Each job leaves its chunk's bounded
+ * objects' prims at the chunk's start, in order, and their count. */
+#define BOUNDS_CHUNK ((size_t)1 << 13)
+typedef struct bounds_pass {
+    rt_object **objects;
+    rt__bvh_prim *prims;
+    size_t n, *bounded;
+} bounds_pass;
+
+static void bounds_job(void *arg, size_t c)
+{
+    bounds_pass *bp = (bounds_pass *)arg;
+    size_t i = c * BOUNDS_CHUNK, k = i;
+    size_t end = bp->n - i < BOUNDS_CHUNK ? bp->n : i + BOUNDS_CHUNK;
+    for (; i < end; i++) {
+        rt_object *o = bp->objects[i];
+        rt_box b;
+        set_world_cond(o, 1);
+        b = rt__object_parent_bounds(o);
+        if (is_bounded(&b))
+            rt__bvh_prim_set(&bp->prims[k++], &b, (uint32_t)i, test_cost(o));
+    }
+    bp->bounded[c] = k - c * BOUNDS_CHUNK;
+}
+
+/* Commit in two passes over the objects, in the order they were made (in
  * memory too: once in BVH order every visit is a cache miss): their
- * materials merged, their world_cond set, and their bounds turned into
- * BVH prims (or the object set aside as loose).  Then the BVH build, and
+ * world_cond set and their bounds turned into BVH prims (or the object
+ * set aside as loose), on the build threads; then their materials merged.
+ * Then the BVH build, and
  * the object array reordered to match: BVH leaf order first, then the
  * loose objects in the order they were added (both queries walk it in
  * that order, and no second array is kept).  Merging equal material blocks
@@ -359,8 +388,9 @@ static rt_status build_light_buffers(rt_scene *s)
  * leaves the scene as it was. */
 rt_status rt_scene_commit(rt_scene *scene)
 {
-    size_t i, n, nb = 0, nl = 0;
+    size_t i, n, nb = 0, nl = 0, c, chunks;
     material_set set;
+    bounds_pass bp;
     rt_status st = RT_OK;
     rt__bvh_prim *prims;
     rt_object **ordered;
@@ -377,25 +407,43 @@ rt_status rt_scene_commit(rt_scene *scene)
     set.slot = rt__calloc(set.mask + 1, sizeof *set.slot);
     prims = rt__bvh_alloc_large(n ? n : 1, sizeof *prims);
     ordered = rt__bvh_alloc_large(n ? n : 1, sizeof *ordered);
-    if (set.slot == NULL || prims == NULL || ordered == NULL) {
+    chunks = (n + BOUNDS_CHUNK - 1) / BOUNDS_CHUNK;
+    bp.bounded = rt__realloc_array(NULL, chunks ? chunks : 1, sizeof *bp.bounded);
+    if (set.slot == NULL || prims == NULL || ordered == NULL || bp.bounded == NULL) {
         st = RT_ERR_OUT_OF_MEMORY;
         goto done;
     }
-    /* (the loose objects go to the end of `ordered`, last first) */
+    /* the bounds on the build threads (they only read the objects' shape
+     * and CTM, and write world_cond); then, on this thread, the chunks'
+     * prims moved together, the loose objects (the ids a chunk skipped) to
+     * the end of `ordered`, last first, and the material merging */
+    bp.objects = scene->objects;
+    bp.prims = prims;
+    bp.n = n;
+    rt__bvh_parallel(scene->build_threads, bounds_job, &bp, chunks);
+    for (c = 0; c < chunks; c++) {
+        size_t start = c * BOUNDS_CHUNK, len = n - start < BOUNDS_CHUNK ? n - start : BOUNDS_CHUNK;
+        if (bp.bounded[c] < len) {
+            size_t j = start, k;
+            for (k = 0; k < bp.bounded[c]; k++) {
+                while (j < prims[start + k].id)
+                    ordered[n - 1 - nl++] = scene->objects[j++];
+                j++;
+            }
+            while (j < start + len)
+                ordered[n - 1 - nl++] = scene->objects[j++];
+        }
+        if (nb != start)
+            memmove(prims + nb, prims + start, bp.bounded[c] * sizeof *prims);
+        nb += bp.bounded[c];
+    }
     for (i = 0; i < n; i++) {
         rt_object *o = scene->objects[i];
-        rt_box b;
         st = share_materials(&set, o);
         if (st != RT_OK)
             goto done;
-        set_world_cond(o, 1);
         transparency |= any_transparent(o);
         o->frozen = 1;
-        b = rt__object_parent_bounds(o);
-        if (is_bounded(&b))
-            rt__bvh_prim_set(&prims[nb++], &b, (uint32_t)i, test_cost(o));
-        else
-            ordered[n - 1 - nl++] = o;
     }
     if (nb < RT_BVH_MIN_OBJECTS) {
         nb = 0;                 /* the plain loop over every object */
@@ -428,6 +476,7 @@ rt_status rt_scene_commit(rt_scene *scene)
         rt__bvh_release(&scene->bvh);   /* the next commit builds both */
 done:
     rt__free((void *)set.slot);
+    rt__free(bp.bounded);
     rt__free(prims);
     rt__free((void *)ordered);
     if (st != RT_OK) {
