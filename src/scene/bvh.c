@@ -224,10 +224,10 @@ static void bin_scales(const box3 *cbox, float scale[3])
     }
 }
 
-static void bins_empty(bins *B)
+static void bins_empty(bins *B, int only)
 {
     int a, k;
-    for (a = 0; a < 3; a++)
+    for (a = only < 0 ? 0 : only; a < (only < 0 ? 3 : only + 1); a++)
         for (k = 0; k < BINS; k++) {
             bin_empty(&B->box[a][k]);
             B->cost[a][k] = 0;
@@ -275,11 +275,38 @@ static void bins_add(bins *restrict B, const prim *restrict p, size_t n, const b
     }
 }
 
-static void bins_costs(bins *B, int unit_costs)
+/* bins_add on axis a alone */
+static void bins_add_axis(bins *restrict B, const prim *restrict p, size_t n, const box3 *cbox,
+                          const float scale[3], int unit_costs, int a)
+{
+    const float clo = cbox->lo[a], sc = scale[a];
+    size_t i;
+    for (i = 0; i < n; i++) {
+        float lo[4], hi[4];
+        int k = bin_of(0.5f * p[i].lo[a] + 0.5f * p[i].hi[a], clo, sc);
+        memcpy(lo, (const char *)&p[i], sizeof lo);
+        memcpy(hi, (const char *)&p[i] + 2 * sizeof(float), sizeof hi);
+        B->n[a][k]++;
+        if (!unit_costs)
+            B->cost[a][k] += p[i].cost;
+        bin_grow(&B->box[a][k], lo, hi);
+    }
+}
+
+/* The axis of box b's longest side (the first of equal ones). */
+static int longest_axis(const box3 *b)
+{
+    double e0 = (double)b->hi[0] - b->lo[0], e1 = (double)b->hi[1] - b->lo[1];
+    double e2 = (double)b->hi[2] - b->lo[2];
+    return e0 >= e1 && e0 >= e2 ? 0 : e1 >= e2 ? 1 : 2;
+}
+
+/* (only: the one axis binned, or -1 for all three) */
+static void bins_costs(bins *B, int unit_costs, int only)
 {
     int a, k;
     if (unit_costs)
-        for (a = 0; a < 3; a++)
+        for (a = only < 0 ? 0 : only; a < (only < 0 ? 3 : only + 1); a++)
             for (k = 0; k < BINS; k++)
                 B->cost[a][k] = (double)B->n[a][k];
 }
@@ -305,16 +332,16 @@ static void bins_merge(bins *into, const bins *from)
  * the split at the next bin up, which the sweep (upwards ties win) sees
  * first. */
 static void choose_split(const bins *B, const box3 *box, size_t n, int depth, double traverse,
-                         split *s)
+                         int only, split *s)
 {
     double area = box_area(box), leaf_cost = 0, best = INFINITY;
     int a, k;
     s->axis = -1;
     s->bin = 0;
     for (k = 0; k < BINS; k++)
-        leaf_cost += B->cost[0][k];
+        leaf_cost += B->cost[only < 0 ? 0 : only][k];
     if (n > 1) {
-        for (a = 0; a < 3; a++) {
+        for (a = only < 0 ? 0 : only; a < (only < 0 ? 3 : only + 1); a++) {
             int at[BINS], m = 0, j;
             double left_area[BINS], left_cost[BINS], rc = 0;
             bin_box acc;   /* (the sweeps grow 4-lane rows, as bins_add) */
@@ -360,19 +387,36 @@ static void choose_split(const bins *B, const box3 *box, size_t n, int depth, do
 }
 
 /* Nodes of at most SMALL_PRIMS items (most of the nodes) skip the bins:
- * exact SAH over the centres sorted on each axis, which for so few items
- * costs less than emptying and sweeping 3 x BINS bins (and is no worse). */
+ * exact SAH over the centres sorted on one axis, which for so few items
+ * costs less than emptying and sweeping BINS bins (and is no worse). */
 #define SMALL_PRIMS 16
 
-/* The choice of choose_split for n <= SMALL_PRIMS items: p is left in the
- * chosen axis' order and the left child's count is returned (s->bin is
- * BINS for the count split, else 0). */
+/* Nodes of at most ONE_AXIS_PRIMS items are split on the axis of their
+ * centres' longest extent alone (Wald, "On fast construction of SAH-based
+ * bounding volume hierarchies", 2007, bins that axis only): a third of the
+ * binning, sweeping and sorting.  Measured on bench/spheres.c (2026-12-17),
+ * 3 axes everywhere against one axis at or below 16 / 1024 / 32768 items:
+ * callgrind, the whole run of `-n 200000 --tests build --runs 1`: 1558M,
+ * 1394M, 1285M, 1237M instructions (the builder ~870M with 3 axes);
+ * rt_render's instructions for `-n 10000 -W 960 -H 540 --tests primary`:
+ * 281.99M, 282.15M, 282.69M, 282.69M (+0.25 %); primary rays, 1 thread,
+ * three interleaved rounds, 3 axes / one axis at or below 32768: 26.97,
+ * 27.26, 19.96 / 27.13, 26.93, 20.74 Mrays/s at 10^4 and 8.47, 8.34, 8.06 /
+ * 8.47, 8.15, 8.45 at 10^6 (noise).  1024 keeps most of the gain and the
+ * three-axis SAH where a node's split matters most. */
+#define ONE_AXIS_PRIMS 1024
+typedef char one_axis_check[SMALL_PRIMS <= ONE_AXIS_PRIMS ? 1 : -1];
+
+/* The choice of choose_split for n <= SMALL_PRIMS (<= ONE_AXIS_PRIMS)
+ * items, on the axis of the centres' longest extent: p is left in that
+ * axis' order and the left child's count is returned (s->bin is BINS for
+ * the count split, else 0). */
 static size_t small_split(prim *p, size_t n, const box3 *box, int depth, double traverse,
                           split *s)
 {
-    float cen[SMALL_PRIMS][3];
-    unsigned char ord[3][SMALL_PRIMS];
-    box3 acc;
+    float cen[SMALL_PRIMS][3], key[SMALL_PRIMS];
+    unsigned char o[SMALL_PRIMS];
+    box3 acc, cb;
     double area = box_area(box), best = INFINITY, leaf_cost = 0, rc;
     double left_area[SMALL_PRIMS], pre[SMALL_PRIMS];
     size_t i, j, best_j = 0;
@@ -386,41 +430,40 @@ static size_t small_split(prim *p, size_t n, const box3 *box, int depth, double 
         s->bin = BINS;
         return n / 2;
     }
+    box_empty(&cb);
     for (i = 0; i < n; i++) {
         centroid(&p[i], cen[i]);
+        box_grow(&cb, cen[i], cen[i]);
         leaf_cost += p[i].cost;
     }
-    for (a = 0; a < 3; a++) {
-        unsigned char *o = ord[a];
-        float key[SMALL_PRIMS];
-        for (i = 0; i < n; i++) {   /* insertion sort: stable, NaN stays put */
-            float k = cen[i][a];
-            for (j = i; j > 0 && key[j - 1] > k; j--) {
-                key[j] = key[j - 1];
-                o[j] = o[j - 1];
-            }
-            key[j] = k;
-            o[j] = (unsigned char)i;
+    a = longest_axis(&cb);
+    for (i = 0; i < n; i++) {   /* insertion sort: stable, NaN stays put */
+        float k = cen[i][a];
+        for (j = i; j > 0 && key[j - 1] > k; j--) {
+            key[j] = key[j - 1];
+            o[j] = o[j - 1];
         }
-        box_empty(&acc);
-        for (j = 0; j + 1 < n; j++) {
-            box_grow(&acc, p[o[j]].lo, p[o[j]].hi);
-            left_area[j] = box_area(&acc);
-            pre[j] = (j > 0 ? pre[j - 1] : 0) + p[o[j]].cost;
-        }
-        box_empty(&acc);
-        rc = 0;
-        for (j = n - 1; j > 0; j--) {
-            double cost;
-            box_grow(&acc, p[o[j]].lo, p[o[j]].hi);
-            rc += p[o[j]].cost;
-            cost = traverse + (left_area[j - 1] * pre[j - 1] + box_area(&acc) * rc) / area;
-            if (cost < best) {
-                best = cost;
-                best_j = j;
-                s->axis = a;
-                s->rbox = acc;
-            }
+        key[j] = k;
+        o[j] = (unsigned char)i;
+    }
+    box_empty(&acc);
+    for (j = 0; j + 1 < n; j++) {
+        box_grow(&acc, p[o[j]].lo, p[o[j]].hi);
+        left_area[j] = box_area(&acc);
+        pre[j] = (j > 0 ? pre[j - 1] : 0) + p[o[j]].cost;
+    }
+    box_empty(&acc);
+    rc = 0;
+    for (j = n - 1; j > 0; j--) {
+        double cost;
+        box_grow(&acc, p[o[j]].lo, p[o[j]].hi);
+        rc += p[o[j]].cost;
+        cost = traverse + (left_area[j - 1] * pre[j - 1] + box_area(&acc) * rc) / area;
+        if (cost < best) {
+            best = cost;
+            best_j = j;
+            s->axis = a;
+            s->rbox = acc;
         }
     }
     if (n <= RT_BVH_MAX_LEAF && !(best < leaf_cost)) {
@@ -436,7 +479,7 @@ static size_t small_split(prim *p, size_t n, const box3 *box, int depth, double 
         prim tmp[SMALL_PRIMS];
         box_empty(&s->lbox);
         for (i = 0; i < n; i++) {
-            tmp[i] = p[ord[s->axis][i]];
+            tmp[i] = p[o[i]];
             if (i < best_j)
                 box_grow(&s->lbox, tmp[i].lo, tmp[i].hi);
         }
@@ -611,11 +654,15 @@ static void build_subtree(task *t, prim *prims, size_t first, size_t n, const bo
         mid = small_split(p, n, box, depth, t->traverse, &s);
     } else {
         bins B;
-        bins_empty(&B);
+        const int only = n <= ONE_AXIS_PRIMS ? longest_axis(cbox) : -1;
+        bins_empty(&B, only);
         bin_scales(cbox, scale);
-        bins_add(&B, p, n, cbox, scale, unit_costs);
-        bins_costs(&B, unit_costs);
-        choose_split(&B, box, n, depth, t->traverse, &s);
+        if (only >= 0)
+            bins_add_axis(&B, p, n, cbox, scale, unit_costs, only);
+        else
+            bins_add(&B, p, n, cbox, scale, unit_costs);
+        bins_costs(&B, unit_costs, only);
+        choose_split(&B, box, n, depth, t->traverse, only, &s);
         mid = 0;
     }
     if (s.axis < 0) {
@@ -854,7 +901,7 @@ static void bin_job(void *arg, size_t c)
 {
     builder *b = (builder *)arg;
     chunk *ch = &b->chunks[c];
-    bins_empty(&ch->B);
+    bins_empty(&ch->B, -1);
     bins_add(&ch->B, b->src + b->first + c * CHUNK_PRIMS, chunk_len(b, c), &b->cbox, b->scale,
              b->unit);
 }
@@ -977,8 +1024,8 @@ static int build_top(builder *b, size_t first, size_t n, const box3 *box, const 
     pool_run(&b->pool, bin_job, b, nc);
     for (c = 1; c < nc; c++)
         bins_merge(&b->chunks[0].B, &b->chunks[c].B);
-    bins_costs(&b->chunks[0].B, b->unit);
-    choose_split(&b->chunks[0].B, box, n, depth, b->traverse, &b->s);
+    bins_costs(&b->chunks[0].B, b->unit, -1);
+    choose_split(&b->chunks[0].B, box, n, depth, b->traverse, -1, &b->s);
     box_empty(&lc);
     box_empty(&rc);
     if (b->s.bin == BINS) {   /* (n > TASK_PRIMS: never a leaf) */
