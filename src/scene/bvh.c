@@ -92,6 +92,9 @@ typedef char prim_layout_check[offsetof(prim, hi) == 3 * sizeof(float) &&
 /* The bins of all three axes. */
 typedef struct bins {
     bin_box box[3][BINS];
+    bin_box cen[3][BINS];    /* the bins' centre boxes (rows not shifted: lo[0..2],
+                                hi[0..2]), so that the partition need not grow
+                                the children's                               */
     double cost[3][BINS];
     size_t n[3][BINS];
 } bins;
@@ -100,6 +103,7 @@ typedef struct bins {
 typedef struct split {
     int axis, bin;
     box3 lbox, rbox;         /* the children's boxes (binned splits only) */
+    box3 lcen, rcen;         /* and their centre boxes (splits from bins)  */
 } split;
 
 static void box_empty(box3 *b)
@@ -230,6 +234,7 @@ static void bins_empty(bins *B, int only)
     for (a = only < 0 ? 0 : only; a < (only < 0 ? 3 : only + 1); a++)
         for (k = 0; k < BINS; k++) {
             bin_empty(&B->box[a][k]);
+            bin_empty(&B->cen[a][k]);
             B->cost[a][k] = 0;
             B->n[a][k] = 0;
         }
@@ -253,13 +258,15 @@ static void bins_add(bins *restrict B, const prim *restrict p, size_t n, const b
     }
     clo[3] = sc[3] = 0;
     for (i = 0; i < n; i++) {
-        float lo[4], hi[4], f[4];
+        float lo[4], hi[4], c[4], f[4];
         int k[4];
         memcpy(lo, (const char *)&p[i], sizeof lo);
         memcpy(hi, (const char *)&p[i] + 2 * sizeof(float), sizeof hi);
         RT_LANE_LOOP
         for (a = 0; a < 4; a++) {
-            float c = 0.5f * lo[a] + 0.5f * hi[(a + 1) & 3], g = (c - clo[a]) * sc[a];
+            float g;
+            c[a] = 0.5f * lo[a] + 0.5f * hi[(a + 1) & 3];
+            g = (c[a] - clo[a]) * sc[a];
             g = g >= 0 ? g : 0;
             f[a] = g < BINS - 1 ? g : BINS - 1;
         }
@@ -271,6 +278,7 @@ static void bins_add(bins *restrict B, const prim *restrict p, size_t n, const b
             if (!unit_costs)
                 B->cost[a][k[a]] += p[i].cost;
             bin_grow(&B->box[a][k[a]], lo, hi);
+            bin_grow(&B->cen[a][k[a]], c, c);
         }
     }
 }
@@ -282,14 +290,19 @@ static void bins_add_axis(bins *restrict B, const prim *restrict p, size_t n, co
     const float clo = cbox->lo[a], sc = scale[a];
     size_t i;
     for (i = 0; i < n; i++) {
-        float lo[4], hi[4];
-        int k = bin_of(0.5f * p[i].lo[a] + 0.5f * p[i].hi[a], clo, sc);
+        float lo[4], hi[4], c[4];
+        int x, k;
         memcpy(lo, (const char *)&p[i], sizeof lo);
         memcpy(hi, (const char *)&p[i] + 2 * sizeof(float), sizeof hi);
+        RT_LANE_LOOP
+        for (x = 0; x < 4; x++)
+            c[x] = 0.5f * lo[x] + 0.5f * hi[(x + 1) & 3];
+        k = bin_of(c[a], clo, sc);
         B->n[a][k]++;
         if (!unit_costs)
             B->cost[a][k] += p[i].cost;
         bin_grow(&B->box[a][k], lo, hi);
+        bin_grow(&B->cen[a][k], c, c);
     }
 }
 
@@ -319,6 +332,7 @@ static void bins_merge(bins *into, const bins *from)
     for (a = 0; a < 3; a++)
         for (k = 0; k < BINS; k++) {
             bin_grow(&into->box[a][k], from->box[a][k].lo, from->box[a][k].hi);
+            bin_grow(&into->cen[a][k], from->cen[a][k].lo, from->cen[a][k].hi);
             into->cost[a][k] += from->cost[a][k];
             into->n[a][k] += from->n[a][k];
         }
@@ -375,8 +389,13 @@ static void choose_split(const bins *B, const box3 *box, size_t n, int depth, do
     if (s->axis >= 0) {
         box_empty(&s->lbox);
         box_empty(&s->rbox);
-        for (k = 0; k < BINS; k++)
+        box_empty(&s->lcen);
+        box_empty(&s->rcen);
+        for (k = 0; k < BINS; k++) {
+            const bin_box *c = &B->cen[s->axis][k];
             box_grow_bin(k < s->bin ? &s->lbox : &s->rbox, &B->box[s->axis][k]);
+            box_grow(k < s->bin ? &s->lcen : &s->rcen, c->lo, c->hi);
+        }
     }
     if (n <= RT_BVH_MAX_LEAF && (!(best < leaf_cost) || depth >= RT_BVH_MAX_DEPTH / 2)) {
         s->axis = -1;
@@ -488,36 +507,30 @@ static size_t small_split(prim *p, size_t n, const box3 *box, int depth, double 
     return best_j;
 }
 
-/* Partitions p[0..n) in place, the items whose centre falls in a bin below
- * s->bin first (Hoare's two-sided scan); returns their count and grows lc/rc
- * by the centres of each side. */
-static size_t partition_scan(prim *p, size_t n, const split *s, const box3 *cbox,
-                             const float scale[3], box3 *lc, box3 *rc)
+/* Item p goes left of split s (on the axis' bin grid lo, sc). */
+static int goes_left(const prim *p, int a, float lo, float sc, int bin)
 {
-    const int a = s->axis;
+    return bin_of(0.5f * p->lo[a] + 0.5f * p->hi[a], lo, sc) < bin;
+}
+
+/* Partitions p[0..n) in place, the items whose centre falls in a bin below
+ * s->bin first (Hoare's two-sided scan); returns their count.  (The
+ * children's centre boxes come from the bins.) */
+static size_t partition_scan(prim *p, size_t n, const split *s, const box3 *cbox,
+                             const float scale[3])
+{
+    const int a = s->axis, bin = s->bin;
     const float lo = cbox->lo[a], sc = scale[a];
     size_t i = 0, j = n;
-    float c[3];
     for (;;) {
-        while (i < j) {
-            centroid(&p[i], c);
-            if (bin_of(c[a], lo, sc) >= s->bin)
-                break;
-            box_grow(lc, c, c);
+        while (i < j && goes_left(&p[i], a, lo, sc, bin))
             i++;
-        }
         if (i == j)
             break;
-        box_grow(rc, c, c);   /* p[i] goes right */
-        while (--j > i) {
-            centroid(&p[j], c);
-            if (bin_of(c[a], lo, sc) < s->bin)
-                break;
-            box_grow(rc, c, c);
-        }
+        while (--j > i && !goes_left(&p[j], a, lo, sc, bin))
+            ;
         if (j == i)
             break;
-        box_grow(lc, c, c);   /* p[j] goes left */
         {
             prim t = p[i];
             p[i] = p[j];
@@ -528,58 +541,32 @@ static size_t partition_scan(prim *p, size_t n, const split *s, const box3 *cbox
     return i;
 }
 
-/* Grows l by c when left, else r (selects, no branch). */
-static void grow_either(box3 *l, box3 *r, const float c[3], int left)
-{
-    int x;
-    for (x = 0; x < 3; x++) {
-        float ll = c[x] < l->lo[x] ? c[x] : l->lo[x], lh = c[x] > l->hi[x] ? c[x] : l->hi[x];
-        float rl = c[x] < r->lo[x] ? c[x] : r->lo[x], rh = c[x] > r->hi[x] ? c[x] : r->hi[x];
-        l->lo[x] = left ? ll : l->lo[x];
-        l->hi[x] = left ? lh : l->hi[x];
-        r->lo[x] = left ? r->lo[x] : rl;
-        r->hi[x] = left ? r->hi[x] : rh;
-    }
-}
-
 /* The partition of partition_scan, block-wise: a block of PART_BLOCK items
  * at either end is classified without branches (the side of an item is a
  * coin toss to the branch predictor), noting the misplaced ones, which are
  * then swapped pairwise (Edelkamp and Weiß, "BlockQuicksort", 2016).  What
  * is left in the middle, fewer than two blocks and the unfinished block, is
- * scanned again (growing a box twice by a centre changes nothing). */
+ * scanned again. */
 #define PART_BLOCK 64        /* block offsets fit an unsigned char */
-static size_t partition(prim *p, size_t n, const split *s, const box3 *cbox, const float scale[3],
-                        box3 *lc, box3 *rc)
+static size_t partition(prim *p, size_t n, const split *s, const box3 *cbox, const float scale[3])
 {
     const int a = s->axis, bin = s->bin;
     const float lo = cbox->lo[a], sc = scale[a];
     unsigned char offl[PART_BLOCK], offr[PART_BLOCK];
     size_t l = 0, r = n, nl = 0, nr = 0, sl = 0, sr = 0, k, m;
-    box3 L = *lc, R = *rc;
     while (r - l >= 2 * PART_BLOCK) {
         if (nl == 0) {
             sl = 0;
             for (k = 0; k < PART_BLOCK; k++) {
-                float c[3];
-                int left;
-                centroid(&p[l + k], c);
-                left = bin_of(c[a], lo, sc) < bin;
                 offl[nl] = (unsigned char)k;
-                nl += (size_t)!left;
-                grow_either(&L, &R, c, left);
+                nl += (size_t)!goes_left(&p[l + k], a, lo, sc, bin);
             }
         }
         if (nr == 0) {
             sr = 0;
             for (k = 0; k < PART_BLOCK; k++) {
-                float c[3];
-                int left;
-                centroid(&p[r - 1 - k], c);
-                left = bin_of(c[a], lo, sc) < bin;
                 offr[nr] = (unsigned char)k;
-                nr += (size_t)left;
-                grow_either(&L, &R, c, left);
+                nr += (size_t)goes_left(&p[r - 1 - k], a, lo, sc, bin);
             }
         }
         m = nl < nr ? nl : nr;
@@ -597,9 +584,7 @@ static size_t partition(prim *p, size_t n, const split *s, const box3 *cbox, con
         if (nr == 0)
             r -= PART_BLOCK;
     }
-    *lc = L;
-    *rc = R;
-    return l + partition_scan(p + l, r - l, s, cbox, scale, lc, rc);
+    return l + partition_scan(p + l, r - l, s, cbox, scale);
 }
 
 /* Box and centroid box of p[0..n), grown into b and cb. */
@@ -677,8 +662,11 @@ static void build_subtree(task *t, prim *prims, size_t first, size_t n, const bo
         bounds_of(p, mid, &lb, &lc);
         bounds_of(p + mid, n - mid, &rb, &rc);
     } else {
-        if (n > SMALL_PRIMS)
-            mid = partition(p, n, &s, cbox, scale, &lc, &rc);
+        if (n > SMALL_PRIMS) {
+            mid = partition(p, n, &s, cbox, scale);
+            lc = s.lcen;
+            rc = s.rcen;
+        }
         lb = s.lbox;
         rb = s.rbox;
     }
@@ -849,7 +837,7 @@ typedef struct top_node {
 
 typedef struct chunk {
     bins B;
-    box3 box, cbox, lc, rc;  /* setup: bounds; partition: children's centres  */
+    box3 box, cbox;          /* setup: bounds                                   */
     size_t left;             /* items that went left                           */
     int unit;                /* setup: all its costs are 1                     */
 } chunk;
@@ -910,10 +898,8 @@ static void partition_job(void *arg, size_t c)
 {
     builder *b = (builder *)arg;
     chunk *ch = &b->chunks[c];
-    box_empty(&ch->lc);
-    box_empty(&ch->rc);
     ch->left = partition(b->src + b->first + c * CHUNK_PRIMS, chunk_len(b, c), &b->s, &b->cbox,
-                         b->scale, &ch->lc, &ch->rc);
+                         b->scale);
 }
 
 /* Chunk c's left part and right part to their places in dst: all the
@@ -1037,11 +1023,10 @@ static int build_top(builder *b, size_t first, size_t n, const box3 *box, const 
     } else {
         pool_run(&b->pool, partition_job, b, nc);
         mid = 0;
-        for (c = 0; c < nc; c++) {
+        for (c = 0; c < nc; c++)
             mid += b->chunks[c].left;
-            box_grow(&lc, b->chunks[c].lc.lo, b->chunks[c].lc.hi);
-            box_grow(&rc, b->chunks[c].rc.lo, b->chunks[c].rc.hi);
-        }
+        lc = b->s.lcen;
+        rc = b->s.rcen;
         b->left_total = mid;
         pool_run(&b->pool, gather_job, b, nc);
         in_spare = !in_spare;
