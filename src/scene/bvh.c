@@ -3,17 +3,17 @@
  * Outline.  One pass converts the double boxes into 32-byte prims (float
  * boxes rounded outward, the caller's index, the item's cost) and finds the
  * root's box and centroid box.  A node is then split with two passes over
- * its prims: binning (16 bins on each of the three axes at once, the bins
- * holding item boxes, so that the children's boxes are unions of bins and
- * need no pass of their own) and the partition (which finds the children's
- * centroid boxes on the way).
+ * its prims: binning (16 bins on the axis of the centres' longest extent,
+ * the bins holding item boxes and centre boxes, so that the children's
+ * boxes and centre boxes are unions of bins and need no pass of their own)
+ * and the partition.
  *
  * Threads.  Nodes of more than TASK_PRIMS prims (the "top") are split chunk
  * by chunk: every CHUNK_PRIMS prims are binned and partitioned on their own
  * and the chunks are merged in chunk order, so the result does not depend on
  * which thread did which chunk.  Below the top every subtree is a task built
  * by one thread into its own slice of a scratch node array; the slices are
- * stitched together depth first at the end.  Chunk and task boundaries only
+ * compacted in place, depth first, at the end.  Chunk and task boundaries only
  * depend on the input, never on the number of threads: the tree is the same
  * for any thread count (and without threads).  Worker threads never
  * allocate: every buffer is made by the calling thread beforehand. */
@@ -89,14 +89,14 @@ typedef struct bin_box { float lo[4], hi[4]; } bin_box;
 typedef char prim_layout_check[offsetof(prim, hi) == 3 * sizeof(float) &&
                                offsetof(prim, id) == 6 * sizeof(float) ? 1 : -1];
 
-/* The bins of all three axes. */
+/* The bins of a node's split axis. */
 typedef struct bins {
-    bin_box box[3][BINS];
-    bin_box cen[3][BINS];    /* the bins' centre boxes (rows not shifted: lo[0..2],
+    bin_box box[BINS];
+    bin_box cen[BINS];       /* the bins' centre boxes (rows not shifted: lo[0..2],
                                 hi[0..2]), so that the partition need not grow
                                 the children's                               */
-    double cost[3][BINS];
-    size_t n[3][BINS];
+    double cost[BINS];
+    size_t n[BINS];
 } bins;
 
 /* A chosen split: axis < 0 for a leaf; bin == BINS for the count split. */
@@ -228,64 +228,25 @@ static void bin_scales(const box3 *cbox, float scale[3])
     }
 }
 
-static void bins_empty(bins *B, int only)
+static void bins_empty(bins *B)
 {
-    int a, k;
-    for (a = only < 0 ? 0 : only; a < (only < 0 ? 3 : only + 1); a++)
-        for (k = 0; k < BINS; k++) {
-            bin_empty(&B->box[a][k]);
-            bin_empty(&B->cen[a][k]);
-            B->cost[a][k] = 0;
-            B->n[a][k] = 0;
-        }
+    int k;
+    for (k = 0; k < BINS; k++) {
+        bin_empty(&B->box[k]);
+        bin_empty(&B->cen[k]);
+        B->cost[k] = 0;
+        B->n[k] = 0;
+    }
 }
 
-/* (with unit costs the cost sums are the counts: filled in by bins_costs,
- * saving the binning loop a chain of additions.  The centres and bin
- * numbers are those of centroid and bin_of, bit for bit, worked out for
- * the three axes at once over the item's two bin rows: lane a of the
- * centre is lo[a] and hi[a + 1] (lane 3, lo's hi[0] with hi's lo[2], is a
- * dead lane of real coordinates, scaled by 0 into bin 0).) */
+/* The items into the bins of axis a.  (With unit costs the cost sums are
+ * the counts: filled in by bins_costs, saving the binning loop a chain of
+ * additions.  The centre is worked out for the three axes at once over the
+ * item's two bin rows, bit for bit that of centroid: lane x is lo[x] and
+ * hi[x + 1]; lane 3, lo's hi[0] with hi's lo[2], is a dead lane of real
+ * coordinates.) */
 static void bins_add(bins *restrict B, const prim *restrict p, size_t n, const box3 *cbox,
-                     const float scale[3], int unit_costs)
-{
-    float clo[4], sc[4];
-    size_t i;
-    int a;
-    for (a = 0; a < 3; a++) {
-        clo[a] = cbox->lo[a];
-        sc[a] = scale[a];
-    }
-    clo[3] = sc[3] = 0;
-    for (i = 0; i < n; i++) {
-        float lo[4], hi[4], c[4], f[4];
-        int k[4];
-        memcpy(lo, (const char *)&p[i], sizeof lo);
-        memcpy(hi, (const char *)&p[i] + 2 * sizeof(float), sizeof hi);
-        RT_LANE_LOOP
-        for (a = 0; a < 4; a++) {
-            float g;
-            c[a] = 0.5f * lo[a] + 0.5f * hi[(a + 1) & 3];
-            g = (c[a] - clo[a]) * sc[a];
-            g = g >= 0 ? g : 0;
-            f[a] = g < BINS - 1 ? g : BINS - 1;
-        }
-        RT_LANE_LOOP
-        for (a = 0; a < 4; a++)
-            k[a] = (int)f[a];
-        for (a = 0; a < 3; a++) {
-            B->n[a][k[a]]++;
-            if (!unit_costs)
-                B->cost[a][k[a]] += p[i].cost;
-            bin_grow(&B->box[a][k[a]], lo, hi);
-            bin_grow(&B->cen[a][k[a]], c, c);
-        }
-    }
-}
-
-/* bins_add on axis a alone */
-static void bins_add_axis(bins *restrict B, const prim *restrict p, size_t n, const box3 *cbox,
-                          const float scale[3], int unit_costs, int a)
+                     const float scale[3], int unit_costs, int a)
 {
     const float clo = cbox->lo[a], sc = scale[a];
     size_t i;
@@ -298,11 +259,11 @@ static void bins_add_axis(bins *restrict B, const prim *restrict p, size_t n, co
         for (x = 0; x < 4; x++)
             c[x] = 0.5f * lo[x] + 0.5f * hi[(x + 1) & 3];
         k = bin_of(c[a], clo, sc);
-        B->n[a][k]++;
+        B->n[k]++;
         if (!unit_costs)
-            B->cost[a][k] += p[i].cost;
-        bin_grow(&B->box[a][k], lo, hi);
-        bin_grow(&B->cen[a][k], c, c);
+            B->cost[k] += p[i].cost;
+        bin_grow(&B->box[k], lo, hi);
+        bin_grow(&B->cen[k], c, c);
     }
 }
 
@@ -314,68 +275,63 @@ static int longest_axis(const box3 *b)
     return e0 >= e1 && e0 >= e2 ? 0 : e1 >= e2 ? 1 : 2;
 }
 
-/* (only: the one axis binned, or -1 for all three) */
-static void bins_costs(bins *B, int unit_costs, int only)
+static void bins_costs(bins *B, int unit_costs)
 {
-    int a, k;
+    int k;
     if (unit_costs)
-        for (a = only < 0 ? 0 : only; a < (only < 0 ? 3 : only + 1); a++)
-            for (k = 0; k < BINS; k++)
-                B->cost[a][k] = (double)B->n[a][k];
+        for (k = 0; k < BINS; k++)
+            B->cost[k] = (double)B->n[k];
 }
 
 /* into += from (boxes: exact in any order; costs: callers merge in a fixed
  * order) */
 static void bins_merge(bins *into, const bins *from)
 {
-    int a, k;
-    for (a = 0; a < 3; a++)
-        for (k = 0; k < BINS; k++) {
-            bin_grow(&into->box[a][k], from->box[a][k].lo, from->box[a][k].hi);
-            bin_grow(&into->cen[a][k], from->cen[a][k].lo, from->cen[a][k].hi);
-            into->cost[a][k] += from->cost[a][k];
-            into->n[a][k] += from->n[a][k];
-        }
+    int k;
+    for (k = 0; k < BINS; k++) {
+        bin_grow(&into->box[k], from->box[k].lo, from->box[k].hi);
+        bin_grow(&into->cen[k], from->cen[k].lo, from->cen[k].hi);
+        into->cost[k] += from->cost[k];
+        into->n[k] += from->n[k];
+    }
 }
 
-/* The SAH choice for a node of n items with box `box`, from its bins.  A
- * leaf when it is cheapest and small enough; else the cheapest binned split;
- * the count split when there is none (all centres equal) or deep down (so
- * that the rest of the depth budget halves any count down to a leaf).  The
- * sweeps skip empty bins: a split at an empty bin has the same two sides as
- * the split at the next bin up, which the sweep (upwards ties win) sees
- * first. */
-static void choose_split(const bins *B, const box3 *box, size_t n, int depth, double traverse,
-                         int only, split *s)
+/* The SAH choice for a node of n items with box `box`, from its bins on
+ * axis a.  A leaf when it is cheapest and small enough; else the cheapest
+ * binned split; the count split when there is none (all centres equal) or
+ * deep down (so that the rest of the depth budget halves any count down to
+ * a leaf).  The sweep skips empty bins: a split at an empty bin has the
+ * same two sides as the split at the next bin up, which the sweep (upwards
+ * ties win) sees first. */
+static void choose_split(const bins *B, int a, const box3 *box, size_t n, int depth,
+                         double traverse, split *s)
 {
     double area = box_area(box), leaf_cost = 0, best = INFINITY;
-    int a, k;
+    int k;
     s->axis = -1;
     s->bin = 0;
     for (k = 0; k < BINS; k++)
-        leaf_cost += B->cost[only < 0 ? 0 : only][k];
+        leaf_cost += B->cost[k];
     if (n > 1) {
-        for (a = only < 0 ? 0 : only; a < (only < 0 ? 3 : only + 1); a++) {
-            int at[BINS], m = 0, j;
-            double left_area[BINS], left_cost[BINS], rc = 0;
-            bin_box acc;   /* (the sweeps grow 4-lane rows, as bins_add) */
-            for (k = 0; k < BINS; k++)
-                if (B->n[a][k] > 0)
-                    at[m++] = k;
-            if (m < 2)
-                continue;
+        int at[BINS], m = 0, j;
+        double left_area[BINS], left_cost[BINS], rc = 0;
+        bin_box acc;   /* (the sweeps grow 4-lane rows, as bins_add) */
+        for (k = 0; k < BINS; k++)
+            if (B->n[k] > 0)
+                at[m++] = k;
+        if (m >= 2) {
             bin_empty(&acc);
             left_cost[0] = 0;
             for (j = 0; j < m - 1; j++) {
-                bin_grow(&acc, B->box[a][at[j]].lo, B->box[a][at[j]].hi);
+                bin_grow(&acc, B->box[at[j]].lo, B->box[at[j]].hi);
                 left_area[j] = bin_area(&acc);
-                left_cost[j] = (j > 0 ? left_cost[j - 1] : 0) + B->cost[a][at[j]];
+                left_cost[j] = (j > 0 ? left_cost[j - 1] : 0) + B->cost[at[j]];
             }
             bin_empty(&acc);
             for (j = m - 1; j > 0; j--) {
                 double cost;
-                bin_grow(&acc, B->box[a][at[j]].lo, B->box[a][at[j]].hi);
-                rc += B->cost[a][at[j]];
+                bin_grow(&acc, B->box[at[j]].lo, B->box[at[j]].hi);
+                rc += B->cost[at[j]];
                 cost = traverse +
                        (left_area[j - 1] * left_cost[j - 1] + bin_area(&acc) * rc) / area;
                 if (cost < best) {
@@ -392,8 +348,8 @@ static void choose_split(const bins *B, const box3 *box, size_t n, int depth, do
         box_empty(&s->lcen);
         box_empty(&s->rcen);
         for (k = 0; k < BINS; k++) {
-            const bin_box *c = &B->cen[s->axis][k];
-            box_grow_bin(k < s->bin ? &s->lbox : &s->rbox, &B->box[s->axis][k]);
+            const bin_box *c = &B->cen[k];
+            box_grow_bin(k < s->bin ? &s->lbox : &s->rbox, &B->box[k]);
             box_grow(k < s->bin ? &s->lcen : &s->rcen, c->lo, c->hi);
         }
     }
@@ -406,36 +362,39 @@ static void choose_split(const bins *B, const box3 *box, size_t n, int depth, do
 }
 
 /* Nodes of at most SMALL_PRIMS items (most of the nodes) skip the bins:
- * exact SAH over the centres sorted on one axis, which for so few items
- * costs less than emptying and sweeping BINS bins (and is no worse). */
+ * exact SAH over the centres sorted on the split axis, which for so few
+ * items costs less than emptying and sweeping BINS bins (and is no worse). */
 #define SMALL_PRIMS 16
 
-/* Nodes of at most ONE_AXIS_PRIMS items are split on the axis of their
- * centres' longest extent alone (Wald, "On fast construction of SAH-based
- * bounding volume hierarchies", 2007, bins that axis only): a third of the
- * binning, sweeping and sorting.  Measured on bench/spheres.c (2026-12-17),
- * 3 axes everywhere against one axis at or below 16 / 1024 / 32768 items:
- * callgrind, the whole run of `-n 200000 --tests build --runs 1`: 1558M,
- * 1394M, 1285M, 1237M instructions (the builder ~870M with 3 axes);
- * rt_render's instructions for `-n 10000 -W 960 -H 540 --tests primary`:
- * 281.99M, 282.15M, 282.69M, 282.69M (+0.25 %); primary rays, 1 thread,
- * three interleaved rounds, 3 axes / one axis at or below 32768: 26.97,
- * 27.26, 19.96 / 27.13, 26.93, 20.74 Mrays/s at 10^4 and 8.47, 8.34, 8.06 /
- * 8.47, 8.15, 8.45 at 10^6 (noise).  1024 keeps most of the gain and the
- * three-axis SAH where a node's split matters most. */
-#define ONE_AXIS_PRIMS 1024
-typedef char one_axis_check[SMALL_PRIMS <= ONE_AXIS_PRIMS ? 1 : -1];
+/* Every node is split on one axis, that of its centres' longest extent
+ * (the binned builder of Wald, "On fast construction of SAH-based bounding
+ * volume hierarchies", 2007, bins that axis only): a third of the binning,
+ * sweeping and sorting of trying all three.  Measured on bench/spheres.c
+ * and random boxes (2026-12-17), three axes against one:
+ *   callgrind, the whole run of `-n 200000 --tests build --runs 1`: 1243M
+ *     -> 1161M instructions with the other steps of that day (three axes
+ *     only in the leaf-sized nodes, SMALL_PRIMS: 1320M), rt_scene_commit
+ *     at 10^4 54.9M -> 31.7M (the first steps included);
+ *   rt_render's instructions, `-n 10000 -W 960 -H 540 --tests primary
+ *     --threads 1`: 281.99M -> 282.69M (+0.25 %; three axes in the small
+ *     nodes: 282.40M);
+ *   the tree's SAH cost (node visit 1, item 1), spheres at 10^4 / 10^6:
+ *     48.39 / 344.50 -> 49.59 / 354.02 (+2.5 %, +2.8 %; three axes in the
+ *     small nodes: 48.80 / 347.40, so most of it is there);
+ *   primary rays, 1 thread, interleaved rounds on the busy machine: within
+ *     the noise (see docs/performance.md). */
 
-/* The choice of choose_split for n <= SMALL_PRIMS (<= ONE_AXIS_PRIMS)
- * items, on the axis of the centres' longest extent: p is left in that
- * axis' order and the left child's count is returned (s->bin is BINS for
- * the count split, else 0). */
+/* The choice of choose_split for n <= SMALL_PRIMS items, on the axis of
+ * their centres' longest extent as there: p is left in that axis' order
+ * and the left child's count is returned (s->bin is BINS for the count
+ * split, else 0). */
 static size_t small_split(prim *p, size_t n, const box3 *box, int depth, double traverse,
                           split *s)
 {
     float cen[SMALL_PRIMS][3], key[SMALL_PRIMS];
     unsigned char o[SMALL_PRIMS];
-    box3 acc, cb;
+    bin_box acc, row[SMALL_PRIMS];   /* (the sweeps grow 4-lane rows, as bins_add) */
+    box3 cb;
     double area = box_area(box), best = INFINITY, leaf_cost = 0, rc;
     double left_area[SMALL_PRIMS], pre[SMALL_PRIMS];
     size_t i, j, best_j = 0;
@@ -454,6 +413,8 @@ static size_t small_split(prim *p, size_t n, const box3 *box, int depth, double 
         centroid(&p[i], cen[i]);
         box_grow(&cb, cen[i], cen[i]);
         leaf_cost += p[i].cost;
+        memcpy(row[i].lo, (const char *)&p[i], sizeof row[i].lo);
+        memcpy(row[i].hi, (const char *)&p[i] + 2 * sizeof(float), sizeof row[i].hi);
     }
     a = longest_axis(&cb);
     for (i = 0; i < n; i++) {   /* insertion sort: stable, NaN stays put */
@@ -465,24 +426,25 @@ static size_t small_split(prim *p, size_t n, const box3 *box, int depth, double 
         key[j] = k;
         o[j] = (unsigned char)i;
     }
-    box_empty(&acc);
+    bin_empty(&acc);
     for (j = 0; j + 1 < n; j++) {
-        box_grow(&acc, p[o[j]].lo, p[o[j]].hi);
-        left_area[j] = box_area(&acc);
+        bin_grow(&acc, row[o[j]].lo, row[o[j]].hi);
+        left_area[j] = bin_area(&acc);
         pre[j] = (j > 0 ? pre[j - 1] : 0) + p[o[j]].cost;
     }
-    box_empty(&acc);
+    bin_empty(&acc);
     rc = 0;
     for (j = n - 1; j > 0; j--) {
         double cost;
-        box_grow(&acc, p[o[j]].lo, p[o[j]].hi);
+        bin_grow(&acc, row[o[j]].lo, row[o[j]].hi);
         rc += p[o[j]].cost;
-        cost = traverse + (left_area[j - 1] * pre[j - 1] + box_area(&acc) * rc) / area;
+        cost = traverse + (left_area[j - 1] * pre[j - 1] + bin_area(&acc) * rc) / area;
         if (cost < best) {
             best = cost;
             best_j = j;
             s->axis = a;
-            s->rbox = acc;
+            box_empty(&s->rbox);
+            box_grow_bin(&s->rbox, &acc);
         }
     }
     if (n <= RT_BVH_MAX_LEAF && !(best < leaf_cost)) {
@@ -639,15 +601,12 @@ static void build_subtree(task *t, prim *prims, size_t first, size_t n, const bo
         mid = small_split(p, n, box, depth, t->traverse, &s);
     } else {
         bins B;
-        const int only = n <= ONE_AXIS_PRIMS ? longest_axis(cbox) : -1;
-        bins_empty(&B, only);
+        const int a = longest_axis(cbox);
+        bins_empty(&B);
         bin_scales(cbox, scale);
-        if (only >= 0)
-            bins_add_axis(&B, p, n, cbox, scale, unit_costs, only);
-        else
-            bins_add(&B, p, n, cbox, scale, unit_costs);
-        bins_costs(&B, unit_costs, only);
-        choose_split(&B, box, n, depth, t->traverse, only, &s);
+        bins_add(&B, p, n, cbox, scale, unit_costs, a);
+        bins_costs(&B, unit_costs);
+        choose_split(&B, a, box, n, depth, t->traverse, &s);
         mid = 0;
     }
     if (s.axis < 0) {
@@ -860,6 +819,7 @@ typedef struct builder {
      * src and go to dst, the other buffer */
     prim *src, *dst;
     size_t first, count, left_total;
+    int axis;                /* the axis binned                                */
     box3 cbox;
     float scale[3];
     split s;
@@ -889,9 +849,9 @@ static void bin_job(void *arg, size_t c)
 {
     builder *b = (builder *)arg;
     chunk *ch = &b->chunks[c];
-    bins_empty(&ch->B, -1);
-    bins_add(&ch->B, b->src + b->first + c * CHUNK_PRIMS, chunk_len(b, c), &b->cbox, b->scale,
-             b->unit);
+    const prim *p = b->src + b->first + c * CHUNK_PRIMS;
+    bins_empty(&ch->B);
+    bins_add(&ch->B, p, chunk_len(b, c), &b->cbox, b->scale, b->unit, b->axis);
 }
 
 static void partition_job(void *arg, size_t c)
@@ -1006,12 +966,13 @@ static int build_top(builder *b, size_t first, size_t n, const box3 *box, const 
     b->first = first;
     b->count = n;
     b->cbox = *cbox;
+    b->axis = longest_axis(cbox);
     bin_scales(cbox, b->scale);
     pool_run(&b->pool, bin_job, b, nc);
     for (c = 1; c < nc; c++)
         bins_merge(&b->chunks[0].B, &b->chunks[c].B);
-    bins_costs(&b->chunks[0].B, b->unit, -1);
-    choose_split(&b->chunks[0].B, box, n, depth, b->traverse, -1, &b->s);
+    bins_costs(&b->chunks[0].B, b->unit);
+    choose_split(&b->chunks[0].B, b->axis, box, n, depth, b->traverse, &b->s);
     box_empty(&lc);
     box_empty(&rc);
     if (b->s.bin == BINS) {   /* (n > TASK_PRIMS: never a leaf) */
