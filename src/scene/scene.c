@@ -294,20 +294,19 @@ static int set_grow(material_set *set)
 }
 
 /* Points every object with a material equal to an earlier one at that one
- * (shading reads one block per material; duplicates are freed).  h is
- * material_hash of o's own block (worked out beforehand, on the build
- * threads); its operands' are worked out here. */
-static rt_status share_materials(material_set *set, rt_object *o, uint64_t h)
+ * (shading reads one block per material; duplicates are freed). */
+static rt_status share_materials(material_set *set, rt_object *o)
 {
     if (o->kind == RT_SHAPE_BOOLEAN) {
-        rt_status st = share_materials(set, o->u.csg->a, material_hash(&o->u.csg->a->mat->m));
+        rt_status st = share_materials(set, o->u.csg->a);
         if (st != RT_OK)
             return st;
-        st = share_materials(set, o->u.csg->b, material_hash(&o->u.csg->b->mat->m));
+        st = share_materials(set, o->u.csg->b);
         if (st != RT_OK)
             return st;
     }
     if (o->mat != &rt__default_material) {
+        uint64_t h = material_hash(&o->mat->m);
         size_t k = (size_t)h & set->mask;
         while (set->slot[k] != NULL && set->slot[k] != o->mat &&
                !material_eq(&set->slot[k]->m, &o->mat->m))
@@ -358,7 +357,6 @@ static rt_status build_light_buffers(rt_scene *s)
 typedef struct bounds_pass {
     rt_object **objects;
     rt__bvh_prim *prims;
-    uint64_t *hash;        /* material_hash of each object's own block     */
     size_t n, *bounded;
 } bounds_pass;
 
@@ -371,8 +369,6 @@ static void bounds_job(void *arg, size_t c)
         rt_object *o = bp->objects[i];
         rt_box b;
         set_world_cond(o, 1);
-        /* (the block is only read: by any number of jobs when shared) */
-        bp->hash[i] = material_hash(&o->mat->m);
         b = rt__object_parent_bounds(o);
         if (is_bounded(&b))
             rt__bvh_prim_set(&bp->prims[k++], &b, (uint32_t)i, test_cost(o));
@@ -413,9 +409,7 @@ rt_status rt_scene_commit(rt_scene *scene)
     ordered = rt__bvh_alloc_large(n ? n : 1, sizeof *ordered);
     chunks = (n + BOUNDS_CHUNK - 1) / BOUNDS_CHUNK;
     bp.bounded = rt__realloc_array(NULL, chunks ? chunks : 1, sizeof *bp.bounded);
-    bp.hash = rt__bvh_alloc_large(n ? n : 1, sizeof *bp.hash);
-    if (set.slot == NULL || prims == NULL || ordered == NULL || bp.bounded == NULL ||
-        bp.hash == NULL) {
+    if (set.slot == NULL || prims == NULL || ordered == NULL || bp.bounded == NULL) {
         st = RT_ERR_OUT_OF_MEMORY;
         goto done;
     }
@@ -445,7 +439,7 @@ rt_status rt_scene_commit(rt_scene *scene)
     }
     for (i = 0; i < n; i++) {
         rt_object *o = scene->objects[i];
-        st = share_materials(&set, o, bp.hash[i]);
+        st = share_materials(&set, o);
         if (st != RT_OK)
             goto done;
         transparency |= any_transparent(o);
@@ -483,7 +477,6 @@ rt_status rt_scene_commit(rt_scene *scene)
 done:
     rt__free((void *)set.slot);
     rt__free(bp.bounded);
-    rt__free(bp.hash);
     rt__free(prims);
     rt__free((void *)ordered);
     if (st != RT_OK) {
