@@ -754,6 +754,35 @@ static void pool_run(pool *P, job_fn fn, void *arg, size_t jobs)
         fn(arg, j);
 }
 
+/* pool_run with side(side_arg) on the calling thread first, while the
+ * workers start on the jobs (side alone, then the jobs, without workers). */
+static void pool_run_side(pool *P, job_fn fn, void *arg, size_t jobs, void (*side)(void *),
+                          void *side_arg)
+{
+#ifdef RT_HAVE_THREADS
+    if (P->threads > 1 && jobs > 0 && side != NULL) {
+        pthread_mutex_lock(&P->lock);
+        P->fn = fn;
+        P->arg = arg;
+        P->jobs = jobs;
+        P->next = P->finished = 0;
+        P->generation++;
+        pthread_cond_broadcast(&P->go);
+        pthread_mutex_unlock(&P->lock);
+        side(side_arg);
+        pthread_mutex_lock(&P->lock);
+        take_jobs(P);
+        while (P->finished < P->jobs)
+            pthread_cond_wait(&P->done, &P->lock);
+        pthread_mutex_unlock(&P->lock);
+        return;
+    }
+#endif
+    if (side != NULL)
+        side(side_arg);
+    pool_run(P, fn, arg, jobs);
+}
+
 static void pool_stop(pool *P)
 {
 #ifdef RT_HAVE_THREADS
@@ -1051,7 +1080,8 @@ void *rt__bvh_alloc_large(size_t count, size_t size)
     return p;
 }
 
-rt_status rt__bvh_build_prims(rt__bvh *bvh, rt__bvh_prim *prims, size_t n, int threads)
+rt_status rt__bvh_build_prims(rt__bvh *bvh, rt__bvh_prim *prims, size_t n, int threads,
+                              void (*side)(void *arg), void *side_arg)
 {
     builder b;
     box3 box, cbox;
@@ -1099,7 +1129,7 @@ rt_status rt__bvh_build_prims(rt__bvh *bvh, rt__bvh_prim *prims, size_t n, int t
     if (b.order == NULL || out == NULL)
         goto fail;
     order_tasks(&b);
-    pool_run(&b.pool, task_job, &b, b.task_count);
+    pool_run_side(&b.pool, task_job, &b, b.task_count, side, side_arg);
     pool_stop(&b.pool);
 
     /* the final array, depth first: top nodes and the tasks' slices, moved
@@ -1162,7 +1192,7 @@ rt_status rt__bvh_build_threads(rt__bvh *bvh, const rt_box *boxes, const float *
     }
     for (i = 0; i < n; i++)
         rt__bvh_prim_set(&p[i], &boxes[i], (uint32_t)i, costs ? costs[i] : 1.0f);
-    st = rt__bvh_build_prims(bvh, p, n, threads);
+    st = rt__bvh_build_prims(bvh, p, n, threads, NULL, NULL);
     if (st == RT_OK) {
         for (i = 0; i < n; i++)
             items[i] = p[i].id;

@@ -46,9 +46,13 @@ RT_INTERNAL void rt__bvh_prim_set(rt__bvh_prim *p, const rt_box *box, uint32_t i
  * array is made: bvh->items is NULL).  The tree does not depend on the
  * number of threads.  On failure (out of memory) *bvh is empty and the
  * prims' contents are unspecified (some may be lost: the top of the tree
- * moves them between the array and a scratch buffer). */
+ * moves them between the array and a scratch buffer).  side (may be NULL)
+ * is called once, on the calling thread, while the worker threads build
+ * the subtrees (work of the caller's that needs none of the builder's
+ * data; not called when the build fails before). */
 RT_INTERNAL rt_status rt__bvh_build_prims(rt__bvh *bvh, rt__bvh_prim *prims, size_t n,
-                                          int threads);
+                                          int threads, void (*side)(void *arg),
+                                          void *side_arg);
 /* The same over boxes[0..n): costs[i] is the cost of item i (NULL: all
  * 1), and bvh->items holds the box indices in leaf order. */
 RT_INTERNAL rt_status rt__bvh_build(rt__bvh *bvh, const rt_box *boxes, const float *costs,

@@ -376,12 +376,39 @@ static void bounds_job(void *arg, size_t c)
     bp->bounded[c] = k - c * BOUNDS_CHUNK;
 }
 
+/* The material merging pass of commit, on the caller's thread (it may
+ * allocate and frees), while the build threads build the BVH's subtrees:
+ * it touches the objects and their materials, the builder only its prims
+ * and nodes.  Also each object's transparency and frozen flag. */
+typedef struct merge_pass {
+    rt_scene *scene;
+    material_set *set;
+    int transparency;
+    rt_status st;
+} merge_pass;
+
+static void merge_side(void *arg)
+{
+    merge_pass *mp = (merge_pass *)arg;
+    size_t i;
+    for (i = 0; i < mp->scene->object_count; i++) {
+        rt_object *o = mp->scene->objects[i];
+        mp->st = share_materials(mp->set, o);
+        if (mp->st != RT_OK)
+            return;
+        mp->transparency |= any_transparent(o);
+        o->frozen = 1;
+    }
+}
+
 /* Commit in two passes over the objects, in the order they were made (in
  * memory too: once in BVH order every visit is a cache miss): their
  * world_cond set and their bounds turned into BVH prims (or the object
- * set aside as loose), on the build threads; then their materials merged.
- * Then the BVH build, and
- * the object array reordered to match: BVH leaf order first, then the
+ * set aside as loose), on the build threads; then the BVH build, during
+ * whose subtree tasks this thread merges the materials (merging them
+ * before the build left the build threads idle for ~0.05 s at 10^6, the
+ * merging being serial).  Then the object array reordered to match: BVH
+ * leaf order first, then the
  * loose objects in the order they were added (both queries walk it in
  * that order, and no second array is kept).  Merging equal material blocks
  * changes nothing a failed commit must undo; anything else that fails
@@ -391,17 +418,21 @@ rt_status rt_scene_commit(rt_scene *scene)
     size_t i, n, nb = 0, nl = 0, c, chunks;
     material_set set;
     bounds_pass bp;
+    merge_pass mp;
     rt_status st = RT_OK;
     rt__bvh_prim *prims;
     rt_object **ordered;
     rt__bvh bvh;
-    int transparency = 0;
     if (scene == NULL)
         return RT_ERR_INVALID_ARGUMENT;
     if (scene->committed)
         return RT_OK;
     n = scene->object_count;
     memset(&bvh, 0, sizeof bvh);
+    mp.scene = scene;
+    mp.set = &set;
+    mp.transparency = 0;
+    mp.st = RT_OK;
     set.mask = 63;
     set.count = 0;
     set.slot = rt__calloc(set.mask + 1, sizeof *set.slot);
@@ -415,8 +446,9 @@ rt_status rt_scene_commit(rt_scene *scene)
     }
     /* the bounds on the build threads (they only read the objects' shape
      * and CTM, and write world_cond); then, on this thread, the chunks'
-     * prims moved together, the loose objects (the ids a chunk skipped) to
-     * the end of `ordered`, last first, and the material merging */
+     * prims moved together and the loose objects (the ids a chunk skipped)
+     * to the end of `ordered`, last first; the material merging runs on
+     * this thread during the build (merge_side) */
     bp.objects = scene->objects;
     bp.prims = prims;
     bp.n = n;
@@ -437,20 +469,20 @@ rt_status rt_scene_commit(rt_scene *scene)
             memmove(prims + nb, prims + start, bp.bounded[c] * sizeof *prims);
         nb += bp.bounded[c];
     }
-    for (i = 0; i < n; i++) {
-        rt_object *o = scene->objects[i];
-        st = share_materials(&set, o);
+    if (nb < RT_BVH_MIN_OBJECTS) {
+        merge_side(&mp);
+        st = mp.st;
         if (st != RT_OK)
             goto done;
-        transparency |= any_transparent(o);
-        o->frozen = 1;
-    }
-    if (nb < RT_BVH_MIN_OBJECTS) {
         nb = 0;                 /* the plain loop over every object */
         for (i = 0; i < n; i++)
             ordered[i] = scene->objects[i];
     } else {
-        st = rt__bvh_build_prims(&bvh, prims, nb, scene->build_threads);
+        st = rt__bvh_build_prims(&bvh, prims, nb, scene->build_threads, merge_side, &mp);
+        if (st == RT_OK && mp.st != RT_OK) {
+            rt__bvh_release(&bvh);
+            st = mp.st;
+        }
         if (st != RT_OK)
             goto done;
         /* the leaves index the object array directly from here on */
@@ -484,7 +516,7 @@ done:
             scene->objects[i]->frozen = 0;
         return st;
     }
-    scene->has_transparency = transparency;
+    scene->has_transparency = mp.transparency;
     scene->committed = 1;
     return RT_OK;
 }
