@@ -3,17 +3,17 @@
  * Outline.  One pass converts the double boxes into 32-byte prims (float
  * boxes rounded outward, the caller's index, the item's cost) and finds the
  * root's box and centroid box.  A node is then split with two passes over
- * its prims: binning (16 bins on each of the three axes at once, the bins
- * holding item boxes, so that the children's boxes are unions of bins and
- * need no pass of their own) and the partition (which finds the children's
- * centroid boxes on the way).
+ * its prims: binning (16 bins on the axis of the centres' longest extent,
+ * the bins holding item boxes and centre boxes, so that the children's
+ * boxes and centre boxes are unions of bins and need no pass of their own)
+ * and the partition.
  *
  * Threads.  Nodes of more than TASK_PRIMS prims (the "top") are split chunk
  * by chunk: every CHUNK_PRIMS prims are binned and partitioned on their own
  * and the chunks are merged in chunk order, so the result does not depend on
  * which thread did which chunk.  Below the top every subtree is a task built
  * by one thread into its own slice of a scratch node array; the slices are
- * stitched together depth first at the end.  Chunk and task boundaries only
+ * compacted in place, depth first, at the end.  Chunk and task boundaries only
  * depend on the input, never on the number of threads: the tree is the same
  * for any thread count (and without threads).  Worker threads never
  * allocate: every buffer is made by the calling thread beforehand. */
@@ -26,11 +26,13 @@
 #  include <unistd.h>
 #endif
 #include <float.h>
+#include <stddef.h>
 #include <string.h>
 #if defined(__linux__)
 #  include <sys/mman.h>
 #endif
 #include "scene/bvh.h"
+#include "core/vector.h"
 
 #define BINS 16
 /* SAH cost of a node visit relative to one sphere test (the costs given to
@@ -75,17 +77,33 @@ typedef rt__bvh_prim prim;
 
 typedef struct box3 { float lo[3], hi[3]; } box3;
 
-/* The bins of all three axes. */
+/* A bin's box as two 4-float rows, so that growing it by an item is one
+ * 4-lane min and one 4-lane max (gcc and clang turn the 4-lane selects of
+ * bin_grow into minps/maxps; over 3 lanes they stay scalar).  The item's
+ * 32 bytes are lo[3], hi[3], id, cost: lo holds bytes 0..15 of the prim
+ * (lo[0..2], then hi[0] as a dead lane) and hi bytes 8..23 (lo[2] as a
+ * dead lane, then hi[0..2]), so every lane is a box coordinate, never the
+ * id's bits.  The box is lo[0..2] and hi[1..3]. */
+typedef struct bin_box { float lo[4], hi[4]; } bin_box;
+/* (the layout bins_add reads the prims by: fails to compile otherwise) */
+typedef char prim_layout_check[offsetof(prim, hi) == 3 * sizeof(float) &&
+                               offsetof(prim, id) == 6 * sizeof(float) ? 1 : -1];
+
+/* The bins of a node's split axis. */
 typedef struct bins {
-    box3 box[3][BINS];
-    double cost[3][BINS];
-    size_t n[3][BINS];
+    bin_box box[BINS];
+    bin_box cen[BINS];       /* the bins' centre boxes (rows not shifted: lo[0..2],
+                                hi[0..2]), so that the partition need not grow
+                                the children's                               */
+    double cost[BINS];
+    size_t n[BINS];
 } bins;
 
 /* A chosen split: axis < 0 for a leaf; bin == BINS for the count split. */
 typedef struct split {
     int axis, bin;
     box3 lbox, rbox;         /* the children's boxes (binned splits only) */
+    box3 lcen, rcen;         /* and their centre boxes (splits from bins)  */
 } split;
 
 static void box_empty(box3 *b)
@@ -104,6 +122,39 @@ static void box_grow(box3 *b, const float *lo, const float *hi)
         b->hi[a] = hi[a] > b->hi[a] ? hi[a] : b->hi[a];
     }
 }
+
+static void bin_empty(bin_box *b)
+{
+    int a;
+    for (a = 0; a < 4; a++) { b->lo[a] = INFINITY; b->hi[a] = -INFINITY; }
+}
+
+/* (the selects of box_grow over 4 lanes; a NaN side leaves the box as it
+ * was, as there) */
+static void bin_grow(bin_box *restrict b, const float *restrict lo, const float *restrict hi)
+{
+    int a;
+    RT_LANE_LOOP
+    for (a = 0; a < 4; a++) {
+        b->lo[a] = lo[a] < b->lo[a] ? lo[a] : b->lo[a];
+        b->hi[a] = hi[a] > b->hi[a] ? hi[a] : b->hi[a];
+    }
+}
+
+/* The area of bin box b (box_area's arithmetic, on lo[0..2], hi[1..3]). */
+static double bin_area(const bin_box *b)
+{
+    double d[3];
+    int a;
+    for (a = 0; a < 3; a++) {
+        d[a] = (double)b->hi[a + 1] - (double)b->lo[a];
+        if (!(d[a] > 0)) d[a] = 0;
+    }
+    return d[0] * d[1] + d[1] * d[2] + d[2] * d[0];
+}
+
+/* b grown by bin box g */
+static void box_grow_bin(box3 *b, const bin_box *g) { box_grow(b, g->lo, g->hi + 1); }
 
 static double box_area(const box3 *b)
 {
@@ -158,8 +209,11 @@ static void centroid(const prim *p, float c[3])
 static int bin_of(float c, float lo, float scale)
 {
     float f = (c - lo) * scale;
-    /* compare before converting: a NaN or huge f has no int value */
-    return !(f >= 0) ? 0 : f >= BINS ? BINS - 1 : (int)f;
+    /* clamp before converting: a NaN or huge f has no int value (float
+     * selects: no branch) */
+    f = f >= 0 ? f : 0;
+    f = f < BINS - 1 ? f : BINS - 1;
+    return (int)f;
 }
 
 /* Per-axis bin scales over the centroid box (0: the axis cannot split). */
@@ -176,97 +230,110 @@ static void bin_scales(const box3 *cbox, float scale[3])
 
 static void bins_empty(bins *B)
 {
-    int a, k;
-    for (a = 0; a < 3; a++)
-        for (k = 0; k < BINS; k++) {
-            box_empty(&B->box[a][k]);
-            B->cost[a][k] = 0;
-            B->n[a][k] = 0;
-        }
+    int k;
+    for (k = 0; k < BINS; k++) {
+        bin_empty(&B->box[k]);
+        bin_empty(&B->cen[k]);
+        B->cost[k] = 0;
+        B->n[k] = 0;
+    }
 }
 
-/* (with unit costs the cost sums are the counts: filled in by bins_costs,
- * saving the binning loop a chain of additions) */
-static void bins_add(bins *B, const prim *p, size_t n, const box3 *cbox, const float scale[3],
-                     int unit_costs)
+/* The items into the bins of axis a.  (With unit costs the cost sums are
+ * the counts: filled in by bins_costs, saving the binning loop a chain of
+ * additions.  The centre is worked out for the three axes at once over the
+ * item's two bin rows, bit for bit that of centroid: lane x is lo[x] and
+ * hi[x + 1]; lane 3, lo's hi[0] with hi's lo[2], is a dead lane of real
+ * coordinates.) */
+static void bins_add(bins *restrict B, const prim *restrict p, size_t n, const box3 *cbox,
+                     const float scale[3], int unit_costs, int a)
 {
+    const float clo = cbox->lo[a], sc = scale[a];
     size_t i;
     for (i = 0; i < n; i++) {
-        float c[3];
-        int a;
-        centroid(&p[i], c);
-        for (a = 0; a < 3; a++) {
-            int k = bin_of(c[a], cbox->lo[a], scale[a]);
-            B->n[a][k]++;
-            if (!unit_costs)
-                B->cost[a][k] += p[i].cost;
-            box_grow(&B->box[a][k], p[i].lo, p[i].hi);
-        }
+        float lo[4], hi[4], c[4];
+        int x, k;
+        memcpy(lo, (const char *)&p[i], sizeof lo);
+        memcpy(hi, (const char *)&p[i] + 2 * sizeof(float), sizeof hi);
+        RT_LANE_LOOP
+        for (x = 0; x < 4; x++)
+            c[x] = 0.5f * lo[x] + 0.5f * hi[(x + 1) & 3];
+        k = bin_of(c[a], clo, sc);
+        B->n[k]++;
+        if (!unit_costs)
+            B->cost[k] += p[i].cost;
+        bin_grow(&B->box[k], lo, hi);
+        bin_grow(&B->cen[k], c, c);
     }
+}
+
+/* The axis of box b's longest side (the first of equal ones). */
+static int longest_axis(const box3 *b)
+{
+    double e0 = (double)b->hi[0] - b->lo[0], e1 = (double)b->hi[1] - b->lo[1];
+    double e2 = (double)b->hi[2] - b->lo[2];
+    return e0 >= e1 && e0 >= e2 ? 0 : e1 >= e2 ? 1 : 2;
 }
 
 static void bins_costs(bins *B, int unit_costs)
 {
-    int a, k;
+    int k;
     if (unit_costs)
-        for (a = 0; a < 3; a++)
-            for (k = 0; k < BINS; k++)
-                B->cost[a][k] = (double)B->n[a][k];
+        for (k = 0; k < BINS; k++)
+            B->cost[k] = (double)B->n[k];
 }
 
 /* into += from (boxes: exact in any order; costs: callers merge in a fixed
  * order) */
 static void bins_merge(bins *into, const bins *from)
 {
-    int a, k;
-    for (a = 0; a < 3; a++)
-        for (k = 0; k < BINS; k++) {
-            box_grow(&into->box[a][k], from->box[a][k].lo, from->box[a][k].hi);
-            into->cost[a][k] += from->cost[a][k];
-            into->n[a][k] += from->n[a][k];
-        }
+    int k;
+    for (k = 0; k < BINS; k++) {
+        bin_grow(&into->box[k], from->box[k].lo, from->box[k].hi);
+        bin_grow(&into->cen[k], from->cen[k].lo, from->cen[k].hi);
+        into->cost[k] += from->cost[k];
+        into->n[k] += from->n[k];
+    }
 }
 
-/* The SAH choice for a node of n items with box `box`, from its bins.  A
- * leaf when it is cheapest and small enough; else the cheapest binned split;
- * the count split when there is none (all centres equal) or deep down (so
- * that the rest of the depth budget halves any count down to a leaf).  The
- * sweeps skip empty bins: a split at an empty bin has the same two sides as
- * the split at the next bin up, which the sweep (upwards ties win) sees
- * first. */
-static void choose_split(const bins *B, const box3 *box, size_t n, int depth, double traverse,
-                         split *s)
+/* The SAH choice for a node of n items with box `box`, from its bins on
+ * axis a.  A leaf when it is cheapest and small enough; else the cheapest
+ * binned split; the count split when there is none (all centres equal) or
+ * deep down (so that the rest of the depth budget halves any count down to
+ * a leaf).  The sweep skips empty bins: a split at an empty bin has the
+ * same two sides as the split at the next bin up, which the sweep (upwards
+ * ties win) sees first. */
+static void choose_split(const bins *B, int a, const box3 *box, size_t n, int depth,
+                         double traverse, split *s)
 {
     double area = box_area(box), leaf_cost = 0, best = INFINITY;
-    int a, k;
+    int k;
     s->axis = -1;
     s->bin = 0;
     for (k = 0; k < BINS; k++)
-        leaf_cost += B->cost[0][k];
+        leaf_cost += B->cost[k];
     if (n > 1) {
-        for (a = 0; a < 3; a++) {
-            int at[BINS], m = 0, j;
-            double left_area[BINS], left_cost[BINS], rc = 0;
-            box3 acc;
-            for (k = 0; k < BINS; k++)
-                if (B->n[a][k] > 0)
-                    at[m++] = k;
-            if (m < 2)
-                continue;
-            box_empty(&acc);
+        int at[BINS], m = 0, j;
+        double left_area[BINS], left_cost[BINS], rc = 0;
+        bin_box acc;   /* (the sweeps grow 4-lane rows, as bins_add) */
+        for (k = 0; k < BINS; k++)
+            if (B->n[k] > 0)
+                at[m++] = k;
+        if (m >= 2) {
+            bin_empty(&acc);
             left_cost[0] = 0;
             for (j = 0; j < m - 1; j++) {
-                box_grow(&acc, B->box[a][at[j]].lo, B->box[a][at[j]].hi);
-                left_area[j] = box_area(&acc);
-                left_cost[j] = (j > 0 ? left_cost[j - 1] : 0) + B->cost[a][at[j]];
+                bin_grow(&acc, B->box[at[j]].lo, B->box[at[j]].hi);
+                left_area[j] = bin_area(&acc);
+                left_cost[j] = (j > 0 ? left_cost[j - 1] : 0) + B->cost[at[j]];
             }
-            box_empty(&acc);
+            bin_empty(&acc);
             for (j = m - 1; j > 0; j--) {
                 double cost;
-                box_grow(&acc, B->box[a][at[j]].lo, B->box[a][at[j]].hi);
-                rc += B->cost[a][at[j]];
+                bin_grow(&acc, B->box[at[j]].lo, B->box[at[j]].hi);
+                rc += B->cost[at[j]];
                 cost = traverse +
-                       (left_area[j - 1] * left_cost[j - 1] + box_area(&acc) * rc) / area;
+                       (left_area[j - 1] * left_cost[j - 1] + bin_area(&acc) * rc) / area;
                 if (cost < best) {
                     best = cost;
                     s->axis = a;
@@ -278,9 +345,13 @@ static void choose_split(const bins *B, const box3 *box, size_t n, int depth, do
     if (s->axis >= 0) {
         box_empty(&s->lbox);
         box_empty(&s->rbox);
-        for (k = 0; k < BINS; k++)
-            box_grow(k < s->bin ? &s->lbox : &s->rbox, B->box[s->axis][k].lo,
-                     B->box[s->axis][k].hi);
+        box_empty(&s->lcen);
+        box_empty(&s->rcen);
+        for (k = 0; k < BINS; k++) {
+            const bin_box *c = &B->cen[k];
+            box_grow_bin(k < s->bin ? &s->lbox : &s->rbox, &B->box[k]);
+            box_grow(k < s->bin ? &s->lcen : &s->rcen, c->lo, c->hi);
+        }
     }
     if (n <= RT_BVH_MAX_LEAF && (!(best < leaf_cost) || depth >= RT_BVH_MAX_DEPTH / 2)) {
         s->axis = -1;
@@ -291,19 +362,39 @@ static void choose_split(const bins *B, const box3 *box, size_t n, int depth, do
 }
 
 /* Nodes of at most SMALL_PRIMS items (most of the nodes) skip the bins:
- * exact SAH over the centres sorted on each axis, which for so few items
- * costs less than emptying and sweeping 3 x BINS bins (and is no worse). */
+ * exact SAH over the centres sorted on the split axis, which for so few
+ * items costs less than emptying and sweeping BINS bins (and is no worse). */
 #define SMALL_PRIMS 16
 
-/* The choice of choose_split for n <= SMALL_PRIMS items: p is left in the
- * chosen axis' order and the left child's count is returned (s->bin is
- * BINS for the count split, else 0). */
+/* Every node is split on one axis, that of its centres' longest extent
+ * (the binned builder of Wald, "On fast construction of SAH-based bounding
+ * volume hierarchies", 2007, bins that axis only): a third of the binning,
+ * sweeping and sorting of trying all three.  Measured on bench/spheres.c
+ * and random boxes (2026-12-17), three axes against one:
+ *   callgrind, the whole run of `-n 200000 --tests build --runs 1`: 1243M
+ *     -> 1161M instructions with the other steps of that day (three axes
+ *     only in the leaf-sized nodes, SMALL_PRIMS: 1320M), rt_scene_commit
+ *     at 10^4 54.9M -> 31.7M (the first steps included);
+ *   rt_render's instructions, `-n 10000 -W 960 -H 540 --tests primary
+ *     --threads 1`: 281.99M -> 282.69M (+0.25 %; three axes in the small
+ *     nodes: 282.40M);
+ *   the tree's SAH cost (node visit 1, item 1), spheres at 10^4 / 10^6:
+ *     48.39 / 344.50 -> 49.59 / 354.02 (+2.5 %, +2.8 %; three axes in the
+ *     small nodes: 48.80 / 347.40, so most of it is there);
+ *   primary rays, 1 thread, interleaved rounds on the busy machine: within
+ *     the noise (see docs/performance.md). */
+
+/* The choice of choose_split for n <= SMALL_PRIMS items, on the axis of
+ * their centres' longest extent as there: p is left in that axis' order
+ * and the left child's count is returned (s->bin is BINS for the count
+ * split, else 0). */
 static size_t small_split(prim *p, size_t n, const box3 *box, int depth, double traverse,
                           split *s)
 {
-    float cen[SMALL_PRIMS][3];
-    unsigned char ord[3][SMALL_PRIMS];
-    box3 acc;
+    float cen[SMALL_PRIMS][3], key[SMALL_PRIMS];
+    unsigned char o[SMALL_PRIMS];
+    bin_box acc, row[SMALL_PRIMS];   /* (the sweeps grow 4-lane rows, as bins_add) */
+    box3 cb;
     double area = box_area(box), best = INFINITY, leaf_cost = 0, rc;
     double left_area[SMALL_PRIMS], pre[SMALL_PRIMS];
     size_t i, j, best_j = 0;
@@ -317,41 +408,43 @@ static size_t small_split(prim *p, size_t n, const box3 *box, int depth, double 
         s->bin = BINS;
         return n / 2;
     }
+    box_empty(&cb);
     for (i = 0; i < n; i++) {
         centroid(&p[i], cen[i]);
+        box_grow(&cb, cen[i], cen[i]);
         leaf_cost += p[i].cost;
+        memcpy(row[i].lo, (const char *)&p[i], sizeof row[i].lo);
+        memcpy(row[i].hi, (const char *)&p[i] + 2 * sizeof(float), sizeof row[i].hi);
     }
-    for (a = 0; a < 3; a++) {
-        unsigned char *o = ord[a];
-        float key[SMALL_PRIMS];
-        for (i = 0; i < n; i++) {   /* insertion sort: stable, NaN stays put */
-            float k = cen[i][a];
-            for (j = i; j > 0 && key[j - 1] > k; j--) {
-                key[j] = key[j - 1];
-                o[j] = o[j - 1];
-            }
-            key[j] = k;
-            o[j] = (unsigned char)i;
+    a = longest_axis(&cb);
+    for (i = 0; i < n; i++) {   /* insertion sort: stable, NaN stays put */
+        float k = cen[i][a];
+        for (j = i; j > 0 && key[j - 1] > k; j--) {
+            key[j] = key[j - 1];
+            o[j] = o[j - 1];
         }
-        box_empty(&acc);
-        for (j = 0; j + 1 < n; j++) {
-            box_grow(&acc, p[o[j]].lo, p[o[j]].hi);
-            left_area[j] = box_area(&acc);
-            pre[j] = (j > 0 ? pre[j - 1] : 0) + p[o[j]].cost;
-        }
-        box_empty(&acc);
-        rc = 0;
-        for (j = n - 1; j > 0; j--) {
-            double cost;
-            box_grow(&acc, p[o[j]].lo, p[o[j]].hi);
-            rc += p[o[j]].cost;
-            cost = traverse + (left_area[j - 1] * pre[j - 1] + box_area(&acc) * rc) / area;
-            if (cost < best) {
-                best = cost;
-                best_j = j;
-                s->axis = a;
-                s->rbox = acc;
-            }
+        key[j] = k;
+        o[j] = (unsigned char)i;
+    }
+    bin_empty(&acc);
+    for (j = 0; j + 1 < n; j++) {
+        bin_grow(&acc, row[o[j]].lo, row[o[j]].hi);
+        left_area[j] = bin_area(&acc);
+        pre[j] = (j > 0 ? pre[j - 1] : 0) + p[o[j]].cost;
+    }
+    bin_empty(&acc);
+    rc = 0;
+    for (j = n - 1; j > 0; j--) {
+        double cost;
+        bin_grow(&acc, row[o[j]].lo, row[o[j]].hi);
+        rc += p[o[j]].cost;
+        cost = traverse + (left_area[j - 1] * pre[j - 1] + bin_area(&acc) * rc) / area;
+        if (cost < best) {
+            best = cost;
+            best_j = j;
+            s->axis = a;
+            box_empty(&s->rbox);
+            box_grow_bin(&s->rbox, &acc);
         }
     }
     if (n <= RT_BVH_MAX_LEAF && !(best < leaf_cost)) {
@@ -367,7 +460,7 @@ static size_t small_split(prim *p, size_t n, const box3 *box, int depth, double 
         prim tmp[SMALL_PRIMS];
         box_empty(&s->lbox);
         for (i = 0; i < n; i++) {
-            tmp[i] = p[ord[s->axis][i]];
+            tmp[i] = p[o[i]];
             if (i < best_j)
                 box_grow(&s->lbox, tmp[i].lo, tmp[i].hi);
         }
@@ -376,36 +469,30 @@ static size_t small_split(prim *p, size_t n, const box3 *box, int depth, double 
     return best_j;
 }
 
-/* Partitions p[0..n) in place, the items whose centre falls in a bin below
- * s->bin first (Hoare's two-sided scan); returns their count and grows lc/rc
- * by the centres of each side. */
-static size_t partition_scan(prim *p, size_t n, const split *s, const box3 *cbox,
-                             const float scale[3], box3 *lc, box3 *rc)
+/* Item p goes left of split s (on the axis' bin grid lo, sc). */
+static int goes_left(const prim *p, int a, float lo, float sc, int bin)
 {
-    const int a = s->axis;
+    return bin_of(0.5f * p->lo[a] + 0.5f * p->hi[a], lo, sc) < bin;
+}
+
+/* Partitions p[0..n) in place, the items whose centre falls in a bin below
+ * s->bin first (Hoare's two-sided scan); returns their count.  (The
+ * children's centre boxes come from the bins.) */
+static size_t partition_scan(prim *p, size_t n, const split *s, const box3 *cbox,
+                             const float scale[3])
+{
+    const int a = s->axis, bin = s->bin;
     const float lo = cbox->lo[a], sc = scale[a];
     size_t i = 0, j = n;
-    float c[3];
     for (;;) {
-        while (i < j) {
-            centroid(&p[i], c);
-            if (bin_of(c[a], lo, sc) >= s->bin)
-                break;
-            box_grow(lc, c, c);
+        while (i < j && goes_left(&p[i], a, lo, sc, bin))
             i++;
-        }
         if (i == j)
             break;
-        box_grow(rc, c, c);   /* p[i] goes right */
-        while (--j > i) {
-            centroid(&p[j], c);
-            if (bin_of(c[a], lo, sc) < s->bin)
-                break;
-            box_grow(rc, c, c);
-        }
+        while (--j > i && !goes_left(&p[j], a, lo, sc, bin))
+            ;
         if (j == i)
             break;
-        box_grow(lc, c, c);   /* p[j] goes left */
         {
             prim t = p[i];
             p[i] = p[j];
@@ -416,58 +503,32 @@ static size_t partition_scan(prim *p, size_t n, const split *s, const box3 *cbox
     return i;
 }
 
-/* Grows l by c when left, else r (selects, no branch). */
-static void grow_either(box3 *l, box3 *r, const float c[3], int left)
-{
-    int x;
-    for (x = 0; x < 3; x++) {
-        float ll = c[x] < l->lo[x] ? c[x] : l->lo[x], lh = c[x] > l->hi[x] ? c[x] : l->hi[x];
-        float rl = c[x] < r->lo[x] ? c[x] : r->lo[x], rh = c[x] > r->hi[x] ? c[x] : r->hi[x];
-        l->lo[x] = left ? ll : l->lo[x];
-        l->hi[x] = left ? lh : l->hi[x];
-        r->lo[x] = left ? r->lo[x] : rl;
-        r->hi[x] = left ? r->hi[x] : rh;
-    }
-}
-
 /* The partition of partition_scan, block-wise: a block of PART_BLOCK items
  * at either end is classified without branches (the side of an item is a
  * coin toss to the branch predictor), noting the misplaced ones, which are
  * then swapped pairwise (Edelkamp and Weiß, "BlockQuicksort", 2016).  What
  * is left in the middle, fewer than two blocks and the unfinished block, is
- * scanned again (growing a box twice by a centre changes nothing). */
+ * scanned again. */
 #define PART_BLOCK 64        /* block offsets fit an unsigned char */
-static size_t partition(prim *p, size_t n, const split *s, const box3 *cbox, const float scale[3],
-                        box3 *lc, box3 *rc)
+static size_t partition(prim *p, size_t n, const split *s, const box3 *cbox, const float scale[3])
 {
     const int a = s->axis, bin = s->bin;
     const float lo = cbox->lo[a], sc = scale[a];
     unsigned char offl[PART_BLOCK], offr[PART_BLOCK];
     size_t l = 0, r = n, nl = 0, nr = 0, sl = 0, sr = 0, k, m;
-    box3 L = *lc, R = *rc;
     while (r - l >= 2 * PART_BLOCK) {
         if (nl == 0) {
             sl = 0;
             for (k = 0; k < PART_BLOCK; k++) {
-                float c[3];
-                int left;
-                centroid(&p[l + k], c);
-                left = bin_of(c[a], lo, sc) < bin;
                 offl[nl] = (unsigned char)k;
-                nl += (size_t)!left;
-                grow_either(&L, &R, c, left);
+                nl += (size_t)!goes_left(&p[l + k], a, lo, sc, bin);
             }
         }
         if (nr == 0) {
             sr = 0;
             for (k = 0; k < PART_BLOCK; k++) {
-                float c[3];
-                int left;
-                centroid(&p[r - 1 - k], c);
-                left = bin_of(c[a], lo, sc) < bin;
                 offr[nr] = (unsigned char)k;
-                nr += (size_t)left;
-                grow_either(&L, &R, c, left);
+                nr += (size_t)goes_left(&p[r - 1 - k], a, lo, sc, bin);
             }
         }
         m = nl < nr ? nl : nr;
@@ -485,9 +546,7 @@ static size_t partition(prim *p, size_t n, const split *s, const box3 *cbox, con
         if (nr == 0)
             r -= PART_BLOCK;
     }
-    *lc = L;
-    *rc = R;
-    return l + partition_scan(p + l, r - l, s, cbox, scale, lc, rc);
+    return l + partition_scan(p + l, r - l, s, cbox, scale);
 }
 
 /* Box and centroid box of p[0..n), grown into b and cb. */
@@ -510,6 +569,7 @@ typedef struct task {
     int depth;
     double traverse;         /* the SAH cost of a node visit                  */
     size_t slice;            /* where its nodes go in the scratch array       */
+    int in_spare;            /* its prims were left in the spare buffer       */
     rt__bvh_node *nodes;     /* its slice of the scratch array (2n - 1 fit)   */
     size_t node_count;       /* local indices; leaves index the prims          */
 } task;
@@ -541,11 +601,12 @@ static void build_subtree(task *t, prim *prims, size_t first, size_t n, const bo
         mid = small_split(p, n, box, depth, t->traverse, &s);
     } else {
         bins B;
+        const int a = longest_axis(cbox);
         bins_empty(&B);
         bin_scales(cbox, scale);
-        bins_add(&B, p, n, cbox, scale, unit_costs);
+        bins_add(&B, p, n, cbox, scale, unit_costs, a);
         bins_costs(&B, unit_costs);
-        choose_split(&B, box, n, depth, t->traverse, &s);
+        choose_split(&B, a, box, n, depth, t->traverse, &s);
         mid = 0;
     }
     if (s.axis < 0) {
@@ -560,8 +621,11 @@ static void build_subtree(task *t, prim *prims, size_t first, size_t n, const bo
         bounds_of(p, mid, &lb, &lc);
         bounds_of(p + mid, n - mid, &rb, &rc);
     } else {
-        if (n > SMALL_PRIMS)
-            mid = partition(p, n, &s, cbox, scale, &lc, &rc);
+        if (n > SMALL_PRIMS) {
+            mid = partition(p, n, &s, cbox, scale);
+            lc = s.lcen;
+            rc = s.rcen;
+        }
         lb = s.lbox;
         rb = s.rbox;
     }
@@ -690,6 +754,35 @@ static void pool_run(pool *P, job_fn fn, void *arg, size_t jobs)
         fn(arg, j);
 }
 
+/* pool_run with side(side_arg) on the calling thread first, while the
+ * workers start on the jobs (side alone, then the jobs, without workers). */
+static void pool_run_side(pool *P, job_fn fn, void *arg, size_t jobs, void (*side)(void *),
+                          void *side_arg)
+{
+#ifdef RT_HAVE_THREADS
+    if (P->threads > 1 && jobs > 0 && side != NULL) {
+        pthread_mutex_lock(&P->lock);
+        P->fn = fn;
+        P->arg = arg;
+        P->jobs = jobs;
+        P->next = P->finished = 0;
+        P->generation++;
+        pthread_cond_broadcast(&P->go);
+        pthread_mutex_unlock(&P->lock);
+        side(side_arg);
+        pthread_mutex_lock(&P->lock);
+        take_jobs(P);
+        while (P->finished < P->jobs)
+            pthread_cond_wait(&P->done, &P->lock);
+        pthread_mutex_unlock(&P->lock);
+        return;
+    }
+#endif
+    if (side != NULL)
+        side(side_arg);
+    pool_run(P, fn, arg, jobs);
+}
+
 static void pool_stop(pool *P)
 {
 #ifdef RT_HAVE_THREADS
@@ -711,6 +804,16 @@ static void pool_stop(pool *P)
     P->threads = 1;
 }
 
+void rt__bvh_parallel(int threads, void (*fn)(void *arg, size_t job), void *arg, size_t jobs)
+{
+    pool P;
+    P.threads = 1;
+    if (jobs > 1)
+        pool_start(&P, threads);
+    pool_run(&P, fn, arg, jobs);
+    pool_stop(&P);
+}
+
 /* ---- the whole build --------------------------------------------------------- */
 
 /* A node of the top: an inner node, or (task != NONE) a task's subtree. */
@@ -722,7 +825,7 @@ typedef struct top_node {
 
 typedef struct chunk {
     bins B;
-    box3 box, cbox, lc, rc;  /* setup: bounds; partition: children's centres  */
+    box3 box, cbox;          /* setup: bounds                                   */
     size_t left;             /* items that went left                           */
     int unit;                /* setup: all its costs are 1                     */
 } chunk;
@@ -741,8 +844,11 @@ typedef struct builder {
     size_t *order;           /* tasks, biggest first                            */
     chunk *chunks;
     pool pool;
-    /* the top node being split (read by the chunk jobs) */
+    /* the top node being split (read by the chunk jobs): its prims are in
+     * src and go to dst, the other buffer */
+    prim *src, *dst;
     size_t first, count, left_total;
+    int axis;                /* the axis binned                                */
     box3 cbox;
     float scale[3];
     split s;
@@ -772,42 +878,46 @@ static void bin_job(void *arg, size_t c)
 {
     builder *b = (builder *)arg;
     chunk *ch = &b->chunks[c];
+    const prim *p = b->src + b->first + c * CHUNK_PRIMS;
     bins_empty(&ch->B);
-    bins_add(&ch->B, b->prims + b->first + c * CHUNK_PRIMS, chunk_len(b, c), &b->cbox, b->scale,
-             b->unit);
+    bins_add(&ch->B, p, chunk_len(b, c), &b->cbox, b->scale, b->unit, b->axis);
 }
 
 static void partition_job(void *arg, size_t c)
 {
     builder *b = (builder *)arg;
     chunk *ch = &b->chunks[c];
-    box_empty(&ch->lc);
-    box_empty(&ch->rc);
-    ch->left = partition(b->prims + b->first + c * CHUNK_PRIMS, chunk_len(b, c), &b->s, &b->cbox,
-                         b->scale, &ch->lc, &ch->rc);
+    ch->left = partition(b->src + b->first + c * CHUNK_PRIMS, chunk_len(b, c), &b->s, &b->cbox,
+                         b->scale);
 }
 
-/* Chunk c's left part and right part to their places in spare: all the
- * chunks' left parts in chunk order, then all their right parts. */
+/* Chunk c's left part and right part to their places in dst: all the
+ * chunks' left parts in chunk order, then all their right parts (the
+ * children are split from there: the buffers swap roles at each level of
+ * the top instead of copying back). */
 static void gather_job(void *arg, size_t c)
 {
     builder *b = (builder *)arg;
     const chunk *ch = &b->chunks[c];
-    const prim *src = b->prims + b->first + c * CHUNK_PRIMS;
+    const prim *src = b->src + b->first + c * CHUNK_PRIMS;
+    prim *dst = b->dst + b->first;
     size_t len = chunk_len(b, c), lpos = 0, rpos = b->left_total, k;
     for (k = 0; k < c; k++) {
         lpos += b->chunks[k].left;
         rpos += chunk_len(b, k) - b->chunks[k].left;
     }
-    memcpy(b->spare + lpos, src, ch->left * sizeof *src);
-    memcpy(b->spare + rpos, src + ch->left, (len - ch->left) * sizeof *src);
+    memcpy(dst + lpos, src, ch->left * sizeof *src);
+    memcpy(dst + rpos, src + ch->left, (len - ch->left) * sizeof *src);
 }
 
-static void copy_back_job(void *arg, size_t c)
+/* Task j's prims back from spare, where the top left them, before any
+ * task writes nodes over spare. */
+static void copy_back_job(void *arg, size_t j)
 {
     builder *b = (builder *)arg;
-    size_t start = c * CHUNK_PRIMS;
-    memcpy(b->prims + b->first + start, b->spare + start, chunk_len(b, c) * sizeof *b->prims);
+    const task *t = &b->tasks[j];
+    if (t->in_spare)
+        memcpy(b->prims + t->first, b->spare + t->first, t->n * sizeof *b->prims);
 }
 
 static void task_job(void *arg, size_t j)
@@ -843,10 +953,12 @@ static size_t new_top(builder *b)
     return b->top_count++;
 }
 
-/* The top over prims[first .. first+n); returns 0 when out of memory. */
+/* The top over [first .. first+n) of prims (in_spare: of spare); returns 0
+ * when out of memory. */
 static int build_top(builder *b, size_t first, size_t n, const box3 *box, const box3 *cbox,
-                     int depth)
+                     int depth, int in_spare)
 {
+    prim *src = in_spare ? b->spare : b->prims;
     size_t id = new_top(b), mid, c, nc = chunks_of(n);
     box3 lb, rb, lc, rc;
     if (id == (size_t)-1)
@@ -874,47 +986,50 @@ static int build_top(builder *b, size_t first, size_t n, const box3 *box, const 
         t->slice = 2 * first + id;
         t->traverse = b->traverse;
         t->node_count = 0;
+        t->in_spare = in_spare;
         b->top[id].task = b->task_count++;
         return 1;
     }
+    b->src = src;
+    b->dst = in_spare ? b->prims : b->spare;
     b->first = first;
     b->count = n;
     b->cbox = *cbox;
+    b->axis = longest_axis(cbox);
     bin_scales(cbox, b->scale);
     pool_run(&b->pool, bin_job, b, nc);
     for (c = 1; c < nc; c++)
         bins_merge(&b->chunks[0].B, &b->chunks[c].B);
     bins_costs(&b->chunks[0].B, b->unit);
-    choose_split(&b->chunks[0].B, box, n, depth, b->traverse, &b->s);
+    choose_split(&b->chunks[0].B, b->axis, box, n, depth, b->traverse, &b->s);
     box_empty(&lc);
     box_empty(&rc);
     if (b->s.bin == BINS) {   /* (n > TASK_PRIMS: never a leaf) */
         mid = n / 2;
         box_empty(&lb);
         box_empty(&rb);
-        bounds_of(b->prims + first, mid, &lb, &lc);
-        bounds_of(b->prims + first + mid, n - mid, &rb, &rc);
+        bounds_of(src + first, mid, &lb, &lc);
+        bounds_of(src + first + mid, n - mid, &rb, &rc);
     } else {
         pool_run(&b->pool, partition_job, b, nc);
         mid = 0;
-        for (c = 0; c < nc; c++) {
+        for (c = 0; c < nc; c++)
             mid += b->chunks[c].left;
-            box_grow(&lc, b->chunks[c].lc.lo, b->chunks[c].lc.hi);
-            box_grow(&rc, b->chunks[c].rc.lo, b->chunks[c].rc.hi);
-        }
+        lc = b->s.lcen;
+        rc = b->s.rcen;
         b->left_total = mid;
         pool_run(&b->pool, gather_job, b, nc);
-        pool_run(&b->pool, copy_back_job, b, nc);
+        in_spare = !in_spare;
         lb = b->s.lbox;
         rb = b->s.rbox;
     }
     b->top[id].node.count = 0;
     b->top[id].node.axis = (uint16_t)b->s.axis;
     set_box(&b->top[id].node, box);
-    if (!build_top(b, first, mid, &lb, &lc, depth + 1))
+    if (!build_top(b, first, mid, &lb, &lc, depth + 1, in_spare))
         return 0;
     b->top[id].node.index = (uint32_t)b->top_count;
-    return build_top(b, first + mid, n - mid, &rb, &rc, depth + 1);
+    return build_top(b, first + mid, n - mid, &rb, &rc, depth + 1, in_spare);
 }
 
 static void free_builder(builder *b)
@@ -965,7 +1080,8 @@ void *rt__bvh_alloc_large(size_t count, size_t size)
     return p;
 }
 
-rt_status rt__bvh_build_prims(rt__bvh *bvh, rt__bvh_prim *prims, size_t n, int threads)
+rt_status rt__bvh_build_prims(rt__bvh *bvh, rt__bvh_prim *prims, size_t n, int threads,
+                              void (*side)(void *arg), void *side_arg)
 {
     builder b;
     box3 box, cbox;
@@ -1001,8 +1117,10 @@ rt_status rt__bvh_build_prims(rt__bvh *bvh, rt__bvh_prim *prims, size_t n, int t
         box_grow(&cbox, b.chunks[c].cbox.lo, b.chunks[c].cbox.hi);
         b.unit &= b.chunks[c].unit;
     }
-    if (!build_top(&b, 0, n, &box, &cbox, 0))
+    if (!build_top(&b, 0, n, &box, &cbox, 0, 0))
         goto fail;
+    /* (before the scratch array moves or gets nodes) */
+    pool_run(&b.pool, copy_back_job, &b, b.task_count);
     b.order = rt__realloc_array(NULL, b.task_count, sizeof *b.order);
     /* (the slices reach 2n + top_count: see build_top) */
     out = rt__realloc_array(b.scratch, 2 * n + b.top_count, sizeof *out);
@@ -1011,7 +1129,7 @@ rt_status rt__bvh_build_prims(rt__bvh *bvh, rt__bvh_prim *prims, size_t n, int t
     if (b.order == NULL || out == NULL)
         goto fail;
     order_tasks(&b);
-    pool_run(&b.pool, task_job, &b, b.task_count);
+    pool_run_side(&b.pool, task_job, &b, b.task_count, side, side_arg);
     pool_stop(&b.pool);
 
     /* the final array, depth first: top nodes and the tasks' slices, moved
@@ -1074,7 +1192,7 @@ rt_status rt__bvh_build_threads(rt__bvh *bvh, const rt_box *boxes, const float *
     }
     for (i = 0; i < n; i++)
         rt__bvh_prim_set(&p[i], &boxes[i], (uint32_t)i, costs ? costs[i] : 1.0f);
-    st = rt__bvh_build_prims(bvh, p, n, threads);
+    st = rt__bvh_build_prims(bvh, p, n, threads, NULL, NULL);
     if (st == RT_OK) {
         for (i = 0; i < n; i++)
             items[i] = p[i].id;

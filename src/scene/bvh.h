@@ -45,9 +45,14 @@ RT_INTERNAL void rt__bvh_prim_set(rt__bvh_prim *p, const rt_box *box, uint32_t i
  * left in leaf order: the leaves' item indices index that order (no items
  * array is made: bvh->items is NULL).  The tree does not depend on the
  * number of threads.  On failure (out of memory) *bvh is empty and the
- * prims are in some order. */
+ * prims' contents are unspecified (some may be lost: the top of the tree
+ * moves them between the array and a scratch buffer).  side (may be NULL)
+ * is called once, on the calling thread, while the worker threads build
+ * the subtrees (work of the caller's that needs none of the builder's
+ * data; not called when the build fails before). */
 RT_INTERNAL rt_status rt__bvh_build_prims(rt__bvh *bvh, rt__bvh_prim *prims, size_t n,
-                                          int threads);
+                                          int threads, void (*side)(void *arg),
+                                          void *side_arg);
 /* The same over boxes[0..n): costs[i] is the cost of item i (NULL: all
  * 1), and bvh->items holds the box indices in leaf order. */
 RT_INTERNAL rt_status rt__bvh_build(rt__bvh *bvh, const rt_box *boxes, const float *costs,
@@ -60,6 +65,13 @@ RT_INTERNAL rt_status rt__bvh_build_threads(rt__bvh *bvh, const rt_box *boxes, c
  * (a first touch of a 4 KiB page costs ~12 us on the benchmark machine, a
  * 2 MiB page about as much: 64 MiB touched in 0.23 s against 0.004 s). */
 RT_INTERNAL void *rt__bvh_alloc_large(size_t count, size_t size);
+/* fn(arg, j) for every j < jobs, on at most `threads` threads (0: one per
+ * online core; the caller's thread among them), in no particular order;
+ * returns when all are done.  A thread the system refuses only costs
+ * speed.  For the commit's pass over the objects, which the builder's
+ * worker pool does not exist for yet. */
+RT_INTERNAL void rt__bvh_parallel(int threads, void (*fn)(void *arg, size_t job), void *arg,
+                                  size_t jobs);
 RT_INTERNAL void rt__bvh_release(rt__bvh *bvh);
 /* A leaf-less node holding `box` rounded outward (infinite sides stay
  * infinite), for a single slab test with rt__bvh_enter. */
