@@ -729,11 +729,15 @@ static void pool_start(pool *P, int threads)
 #endif
 }
 
-static void pool_run(pool *P, job_fn fn, void *arg, size_t jobs)
+/* Runs fn(arg, j) for j < jobs on the pool, with side(side_arg) (when not
+ * NULL) on the calling thread first while the workers start on the jobs
+ * (without workers: side alone, then the jobs). */
+static void pool_run_side(pool *P, job_fn fn, void *arg, size_t jobs, void (*side)(void *),
+                          void *side_arg)
 {
     size_t j;
 #ifdef RT_HAVE_THREADS
-    if (P->threads > 1 && jobs > 1) {
+    if (P->threads > 1 && (jobs > 1 || (jobs > 0 && side != NULL))) {
         pthread_mutex_lock(&P->lock);
         P->fn = fn;
         P->arg = arg;
@@ -741,6 +745,11 @@ static void pool_run(pool *P, job_fn fn, void *arg, size_t jobs)
         P->next = P->finished = 0;
         P->generation++;
         pthread_cond_broadcast(&P->go);
+        if (side != NULL) {
+            pthread_mutex_unlock(&P->lock);
+            side(side_arg);
+            pthread_mutex_lock(&P->lock);
+        }
         take_jobs(P);
         while (P->finished < P->jobs)
             pthread_cond_wait(&P->done, &P->lock);
@@ -750,37 +759,15 @@ static void pool_run(pool *P, job_fn fn, void *arg, size_t jobs)
 #else
     (void)P;
 #endif
+    if (side != NULL)
+        side(side_arg);
     for (j = 0; j < jobs; j++)
         fn(arg, j);
 }
 
-/* pool_run with side(side_arg) on the calling thread first, while the
- * workers start on the jobs (side alone, then the jobs, without workers). */
-static void pool_run_side(pool *P, job_fn fn, void *arg, size_t jobs, void (*side)(void *),
-                          void *side_arg)
+static void pool_run(pool *P, job_fn fn, void *arg, size_t jobs)
 {
-#ifdef RT_HAVE_THREADS
-    if (P->threads > 1 && jobs > 0 && side != NULL) {
-        pthread_mutex_lock(&P->lock);
-        P->fn = fn;
-        P->arg = arg;
-        P->jobs = jobs;
-        P->next = P->finished = 0;
-        P->generation++;
-        pthread_cond_broadcast(&P->go);
-        pthread_mutex_unlock(&P->lock);
-        side(side_arg);
-        pthread_mutex_lock(&P->lock);
-        take_jobs(P);
-        while (P->finished < P->jobs)
-            pthread_cond_wait(&P->done, &P->lock);
-        pthread_mutex_unlock(&P->lock);
-        return;
-    }
-#endif
-    if (side != NULL)
-        side(side_arg);
-    pool_run(P, fn, arg, jobs);
+    pool_run_side(P, fn, arg, jobs, NULL, NULL);
 }
 
 static void pool_stop(pool *P)

@@ -271,6 +271,20 @@ static void loose_test(const rt_scene *s, const rt_ray *rays, int n, const packe
     }
 }
 
+/* The starts and directions of the rays idx[0..m) of r, side by side in
+ * go, gd (for a leaf's vector loops); returns 1. */
+static int gather(const packet_rays *r, const int *idx, int m, double go[3][RT_PACKET_MAX],
+                  double gd[3][RT_PACKET_MAX])
+{
+    int j, a;
+    for (j = 0; j < m; j++)
+        for (a = 0; a < 3; a++) {
+            go[a][j] = r->o[a][idx[j]];
+            gd[a][j] = r->d[a][idx[j]];
+        }
+    return 1;
+}
+
 /* Below this many rays entering a leaf, its spheres are tested ray by ray
  * without the all-rays roots (gathering the rays costs about what the
  * vector loop saves).  Flat: 1, 4 and 8 gave 329.6, 329.5 and 331.1 M
@@ -292,19 +306,13 @@ static int leaf_test(const rt_scene *s, const rt__bvh_node *nd, const rt_ray *ra
     const double *const o[3] = { go[0], go[1], go[2] };
     const double *const d[3] = { gd[0], gd[1], gd[2] };
     double state[RT_PACKET_MAX], t0[RT_PACKET_MAX], t1[RT_PACKET_MAX];
-    int gathered = 0, changed = 0, j, a;
+    int gathered = 0, changed = 0, j;
     uint32_t k;
     for (k = 0; k < nd->count; k++) {
         const rt_object *obj = s->bvh_objects[nd->index + k];
         if (obj->kind == RT_SHAPE_SPHERE && !obj->general && m >= RT_PACKET_FILTER_MIN) {
-            if (!gathered) {
-                for (j = 0; j < m; j++)
-                    for (a = 0; a < 3; a++) {
-                        go[a][j] = r->o[a][idx[j]];
-                        gd[a][j] = r->d[a][idx[j]];
-                    }
-                gathered = 1;
-            }
+            if (!gathered)
+                gathered = gather(r, idx, m, go, gd);
             sphere_roots(m, o, d, obj->x.sim.t, obj->x.sim.inv_s, state, t0, t1);
             for (j = 0; j < m; j++) {
                 int i = idx[j];
@@ -452,21 +460,15 @@ static int shadow_leaf(const rt_scene *s, const rt__bvh_node *nd, const packet *
     const double *const o[3] = { go[0], go[1], go[2] };
     const double *const d[3] = { gd[0], gd[1], gd[2] };
     int idx[RT_PACKET_MAX];
-    int m = leaf_enter(nd, p, r, n, idx), gathered = 0, newly = 0, j, a;
+    int m = leaf_enter(nd, p, r, n, idx), gathered = 0, newly = 0, j;
     uint32_t k;
     for (k = 0; k < nd->count && newly < m; k++) {
         const rt_object *obj = s->bvh_objects[nd->index + k];
         int filtered = obj->kind == RT_SHAPE_SPHERE && !obj->general && obj->casts_shadow &&
                        m >= RT_PACKET_FILTER_MIN;
         if (filtered) {
-            if (!gathered) {
-                for (j = 0; j < m; j++)
-                    for (a = 0; a < 3; a++) {
-                        go[a][j] = r->o[a][idx[j]];
-                        gd[a][j] = r->d[a][idx[j]];
-                    }
-                gathered = 1;
-            }
+            if (!gathered)
+                gathered = gather(r, idx, m, go, gd);
             sphere_roots(m, o, d, obj->x.sim.t, obj->x.sim.inv_s, state, t0, t1);
         }
         for (j = 0; j < m; j++) {
