@@ -95,37 +95,31 @@ static int feeler_make(const rt_ray *ray, const surface *sf, const rt_light *L, 
 }
 
 /* Adds to *c the Lambert + Blinn–Phong of one unblocked light (`light`:
- * its colour after the feeler's filtering).  (Into *c, not returned: a
+ * its colour after the feeler's filtering), n·h given (phong; not read
+ * when the material has no visible highlight).  (Into *c, not returned: a
  * 24-byte struct comes back through memory and was reloaded with a
  * store-forwarding stall.) */
-static void add_light_term(const surface *sf, rt_vec3 sdir, double lambert, rt_color light,
-                           rt_color *c)
-{
-    const rt_material *mat = sf->mat;
-    double spec_floor = sf->h.object->mat->spec_floor;
-    rt_color term = rt_color_scale(mat->diffuse, lambert);
-    if (spec_floor < 1) {
-        double phong = rt_vec3_dot(sf->h.normal, rt_vec3_normalize(rt_vec3_add(sdir, sf->v)));
-        if (phong > spec_floor)      /* see RT_SPECULAR_NEGLIGIBLE */
-            term = rt_color_add(term, rt_color_scale(mat->specular, pow(phong, mat->shininess)));
-    }
-    c->r += light.r * term.r;
-    c->g += light.g * term.g;
-    c->b += light.b * term.b;
-}
-
-/* add_light_term with n·h already worked out (the packet's vector loops). */
 static void add_light_term_phong(const surface *sf, double lambert, double phong,
                                  rt_color light, rt_color *c)
 {
     const rt_material *mat = sf->mat;
     double spec_floor = sf->h.object->mat->spec_floor;
     rt_color term = rt_color_scale(mat->diffuse, lambert);
-    if (spec_floor < 1 && phong > spec_floor)
+    if (spec_floor < 1 && phong > spec_floor)      /* see RT_SPECULAR_NEGLIGIBLE */
         term = rt_color_add(term, rt_color_scale(mat->specular, pow(phong, mat->shininess)));
     c->r += light.r * term.r;
     c->g += light.g * term.g;
     c->b += light.b * term.b;
+}
+
+/* The same with n·h from the direction to the light sdir (one ray). */
+static void add_light_term(const surface *sf, rt_vec3 sdir, double lambert, rt_color light,
+                           rt_color *c)
+{
+    double phong = 0;
+    if (sf->h.object->mat->spec_floor < 1)
+        phong = rt_vec3_dot(sf->h.normal, rt_vec3_normalize(rt_vec3_add(sdir, sf->v)));
+    add_light_term_phong(sf, lambert, phong, light, c);
 }
 
 /* The local illumination at the surface seen along `ray`. */
