@@ -29,10 +29,22 @@
 #  if __has_attribute(target_clones) && defined(__x86_64__) && defined(__linux__) && \
       !defined(RT_NO_VECTOR_CLONES)
 #    define RT_VECTOR_CLONES __attribute__((target_clones("avx512f", "avx2", "default")))
+#    define RT_VECTOR_CLONES_ON
 #  endif
 #endif
 #ifndef RT_VECTOR_CLONES
 #  define RT_VECTOR_CLONES
+#endif
+
+/* For scalar routines built on exact products (fma): baseline x86-64 has no
+ * FMA instruction, so there fma() is a call into libm (a jump through the
+ * PLT and its own dispatch).  RT_FMA_CLONES also builds a copy of the
+ * function with the instruction, picked at load time as above.  fma() is
+ * exactly rounded either way, so the results are the same on every CPU. */
+#if defined(RT_VECTOR_CLONES_ON)
+#  define RT_FMA_CLONES __attribute__((target_clones("fma", "default")))
+#else
+#  define RT_FMA_CLONES
 #endif
 
 /* A hint to fetch the cache line at p now (no effect on results): where a

@@ -2,6 +2,7 @@
  * for 0 <= z <= 1, base disk z = 0 (radius 1), cap disk z = 1 (radius s). */
 #include "rt/shapes.h"
 #include "shapes/direction_scale.h"
+#include "core/vector.h"
 
 /*
  * Method.
@@ -92,7 +93,7 @@ static void wedge(double a, double b, double c, double d, double f,
     two_sum(s, se, hi, lo);
 }
 
-static int cylinder_hit(double s, unsigned flags, const rt_ray *ray,
+static RT_FMA_CLONES int cylinder_hit(double s, unsigned flags, const rt_ray *ray,
                         rt_hitinfo hits[RT_TAPERED_CYLINDER_MAX_HITS])
 {
     const rt_vec3 S = ray->start, c = ray->dir;
