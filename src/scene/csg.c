@@ -72,29 +72,22 @@ static int combine(rt_csg_op op, int in_a, int in_b)
     }
 }
 
-/* *to = *from field by field: as a struct assignment gcc made it a
- * `rep movs`, whose start-up cost was the largest single item of a boolean
- * object's merge. */
-static void hit_copy(rt_hitinfo *to, const rt_hitinfo *from)
-{
-    to->t = from->t;
-    to->is_entering = from->is_entering;
-    to->surface = from->surface;
-    to->object = from->object;
-    to->point = from->point;
-    to->normal = from->normal;
-}
-
 /*
- * Merges a = h[ia .. ia+na) and b = h[ib .. ib+nb) into h[out ..), returning
- * the count.  `in_a`, `in_b`: whether the ray starts inside each operand.
- * Ties (see RT_CSG_TIE_REL) are resolved by a fixed rule: the state change
- * of the whole group decides whether a hit is emitted; the hit is the first
- * event of the group that alone would make the same change (else the last).
+ * Merges a = h[ia .. ia+na) and b = h[ib .. ib+nb) of boolean object o into
+ * h[out ..), returning the count.  `in_a`, `in_b`: whether the ray starts
+ * inside each operand.  Ties (see RT_CSG_TIE_REL) are resolved by a fixed
+ * rule: the state change of the whole group decides whether a hit is
+ * emitted; the hit is the first event of the group that alone would make
+ * the same change (else the last).  The hits come out in o's parent space:
+ * with `normals`, each normal is taken out through o's CTM (a cut face of a
+ * difference turned to face out of the result); without, normals are not
+ * set.  Written field by field: a struct assignment became a `rep movs`,
+ * whose start-up cost was the largest single item of the merge.
  */
-static size_t merge(rt_csg_op op, rt_hitinfo *h, size_t ia, size_t na, size_t ib, size_t nb,
-                    size_t out, int in_a, int in_b)
+static size_t merge(const rt_object *o, rt_hitinfo *h, size_t ia, size_t na, size_t ib,
+                    size_t nb, size_t out, int in_a, int in_b, int normals)
 {
+    const rt_csg_op op = o->u.csg->op;
     size_t i = 0, j = 0, m = 0;
     int res = combine(op, in_a, in_b);
     while (i < na || j < nb) {
@@ -118,6 +111,8 @@ static size_t merge(rt_csg_op op, rt_hitinfo *h, size_t ia, size_t na, size_t ib
         if (after != res) {
             /* pick the responsible event: first in the group (in list
              * order, a before b) whose change alone gives `after` */
+            rt_hitinfo *to = &h[out + m];
+            const rt_hitinfo *from;
             size_t k;
             for (k = gi; k < i && chosen_from_b < 0; k++)
                 if (combine(op, h[ia + k].is_entering, pre_b) == after) {
@@ -133,10 +128,17 @@ static size_t merge(rt_csg_op op, rt_hitinfo *h, size_t ia, size_t na, size_t ib
                 chosen_from_b = j > gj;
                 chosen = chosen_from_b ? ib + j - 1 : ia + i - 1;
             }
-            hit_copy(&h[out + m], &h[chosen]);
-            h[out + m].is_entering = after;
-            if (op == RT_CSG_DIFFERENCE && chosen_from_b)
-                h[out + m].normal = rt_vec3_neg(h[out + m].normal);
+            from = &h[chosen];
+            to->t = from->t;
+            to->is_entering = after;
+            to->surface = from->surface;
+            to->object = from->object;
+            if (normals) {
+                rt_vec3 n = from->normal;
+                if (op == RT_CSG_DIFFERENCE && chosen_from_b)
+                    n = rt_vec3_neg(n);
+                to->normal = rt__object_normal_out(o, n);
+            }
             m++;
         }
         res = after;
@@ -144,11 +146,11 @@ static size_t merge(rt_csg_op op, rt_hitinfo *h, size_t ia, size_t na, size_t ib
     return m;
 }
 
-int rt__object_collect(const rt_object *o, const rt_ray *ray, rt__trace *tr,
-                       size_t base, size_t *count, int *inside)
+int rt__object_collect(const rt_object *o, const rt_ray *ray, rt__trace *tr, size_t base,
+                       int normals, size_t *first, size_t *count, int *inside)
 {
     rt_ray local = rt__object_generic_ray(o, ray);
-    size_t na, nb, m, k;
+    size_t fa, na, fb, nb, out;
     int in_a, in_b;
     if (o->kind != RT_SHAPE_BOOLEAN) {
         rt_hitinfo tmp[RT_MAX_SHAPE_HITS];
@@ -165,9 +167,10 @@ int rt__object_collect(const rt_object *o, const rt_ray *ray, rt__trace *tr,
             d->is_entering = tmp[i].is_entering;
             d->surface = tmp[i].surface;
             d->object = o;
-            d->point = tmp[i].point;
-            d->normal = rt__object_normal_out(o, tmp[i].normal);
+            if (normals)
+                d->normal = rt__object_normal_out(o, tmp[i].normal);
         }
+        *first = base;
         *count = (size_t)n;
         /* with no crossing the ray is wholly inside or outside: only the
          * plane's half-space is unbounded enough to contain a whole ray */
@@ -184,33 +187,29 @@ int rt__object_collect(const rt_object *o, const rt_ray *ray, rt__trace *tr,
         int meets_a, meets_b;
         rt__bvh_ray_init(&br, local.start, local.dir);
         meets_a = rt__bvh_enter(&g->box_a, &br, INFINITY) < INFINITY;
+        fa = fb = base;
         na = nb = 0;
         in_a = in_b = 0;
         if (!meets_a && g->op != RT_CSG_UNION) {
+            *first = base;
             *count = 0;              /* a ∩ b and a − b lie inside a */
             *inside = 0;
             return 1;
         }
         meets_b = rt__bvh_enter(&g->box_b, &br, INFINITY) < INFINITY;
-        if (meets_a && !rt__object_collect(g->a, &local, tr, base, &na, &in_a))
+        /* a's list where it lands, b's after it (the scratch a used beyond
+         * its list is free again), the merged list after b's */
+        if (meets_a && !rt__object_collect(g->a, &local, tr, base, normals, &fa, &na, &in_a))
             return 0;
-        if (meets_b && !rt__object_collect(g->b, &local, tr, base + na, &nb, &in_b))
+        fb = fa + na;
+        if (meets_b && !rt__object_collect(g->b, &local, tr, fb, normals, &fb, &nb, &in_b))
             return 0;
-        if (!rt__trace_reserve(tr, base + 2 * (na + nb)))
+        out = fb + nb;
+        if (!rt__trace_reserve(tr, out + na + nb))
             return 0;
     }
-    m = merge(o->u.csg->op, tr->hits, base, na, base + na, nb, base + na + nb, in_a, in_b);
-    for (k = 0; k < m; k++) {
-        rt_hitinfo *h = &tr->hits[base + k];
-        const rt_hitinfo *from = &tr->hits[base + na + nb + k];
-        h->t = from->t;
-        h->is_entering = from->is_entering;
-        h->surface = from->surface;
-        h->object = from->object;
-        h->point = from->point;
-        h->normal = rt__object_normal_out(o, from->normal);
-    }
-    *count = m;
+    *first = out;
+    *count = merge(o, tr->hits, fa, na, fb, nb, out, in_a, in_b, normals);
     *inside = combine(o->u.csg->op, in_a, in_b);
     return 1;
 }

@@ -387,20 +387,24 @@ void rt__hit_to_world(const rt_object *o, const rt_ray *world, rt_hitinfo *hit)
 static rt_status boolean_hit(const rt_object *obj, const rt_ray *ray, rt_intersection *list)
 {
     rt__trace tr;
-    size_t n = 0, i;
+    size_t f = 0, n = 0, i;
     int inside;
     rt_status st = RT_OK;
     rt__trace_init(&tr);
-    if (!rt__object_collect(obj, ray, &tr, 0, &n, &inside))
+    if (!rt__object_collect(obj, ray, &tr, 0, 1, &f, &n, &inside))
         st = tr.status;
     if (st == RT_OK)
         st = rt__intersection_reserve(list, n);
     if (st == RT_OK) {
         for (i = 0; i < n; i++) {
             rt_hitinfo *h = &list->hits[i];
-            *h = tr.hits[i];
+            const rt_hitinfo *from = &tr.hits[f + i];
+            h->t = from->t;
+            h->is_entering = from->is_entering;
+            h->surface = from->surface;
+            h->object = from->object;
             h->point = rt_ray_at(ray, h->t);
-            h->normal = rt_vec3_normalize(h->normal);
+            h->normal = rt_vec3_normalize(from->normal);
         }
         list->count = n;
     }

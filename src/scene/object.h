@@ -140,13 +140,17 @@ RT_INTERNAL void rt__material_release(rt__material_ref *m);
 RT_INTERNAL int rt__shape_hit(const rt_object *o, const rt_ray *generic,
                               rt_hitinfo hits[RT_MAX_SHAPE_HITS]);
 
-/* All hits of `o` with `ray`, given in o's parent space, appended to the
- * scratch of `tr` at index `base`: *count hits, increasing t, with `object`
- * the leaf hit and `normal` in the parent space (not normalised; point not
- * set).  *inside tells whether the ray starts inside the solid.  Returns 0
- * (with tr->status set) when scratch space could not be allocated. */
+/* All hits of `o` with `ray`, given in o's parent space, in the scratch of
+ * `tr` at index *first >= base (the scratch from `base` on is the call's to
+ * use): *count hits, increasing t, with `object` the leaf hit and, when
+ * `normals` is nonzero, `normal` in the parent space (not normalised); the
+ * point is not set, nor the normal without `normals` (a shadow feeler needs
+ * only times and leaves).  *inside tells whether the ray starts inside the
+ * solid.  Returns 0 (with tr->status set) when scratch space could not be
+ * allocated. */
 RT_INTERNAL int rt__object_collect(const rt_object *o, const rt_ray *ray, rt__trace *tr,
-                                   size_t base, size_t *count, int *inside);
+                                   size_t base, int normals, size_t *first, size_t *count,
+                                   int *inside);
 
 /* Frees o and, for a boolean object, its operands (whoever owns it). */
 RT_INTERNAL void rt__object_free(rt_object *o);

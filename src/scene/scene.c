@@ -530,10 +530,16 @@ typedef rt__closest closest;
 void rt__closest_test(const rt_object *o, const rt_ray *ray, rt__trace *tr, rt__closest *c)
 {
     if (o->kind == RT_SHAPE_BOOLEAN) {
-        size_t n;
+        size_t f, n;
         int inside;
-        if (rt__object_collect(o, ray, tr, 0, &n, &inside) && n > 0 && tr->hits[0].t < c->hit.t) {
-            c->hit = tr->hits[0];
+        if (rt__object_collect(o, ray, tr, 0, 1, &f, &n, &inside) && n > 0 &&
+            tr->hits[f].t < c->hit.t) {
+            const rt_hitinfo *h = &tr->hits[f];   /* the point is set later */
+            c->hit.t = h->t;
+            c->hit.is_entering = h->is_entering;
+            c->hit.surface = h->surface;
+            c->hit.object = h->object;
+            c->hit.normal = h->normal;
             c->object = o;
             c->is_boolean = 1;
         }
@@ -681,11 +687,11 @@ int rt__shadow_test(const rt_scene *s, const rt_object *o, const rt_ray *ray, rt
     if (!o->casts_shadow)
         return 0;
     if (o->kind == RT_SHAPE_BOOLEAN) {
-        size_t n, k;
+        size_t f, n, k;
         int inside;
-        if (!rt__object_collect(o, ray, tr, 0, &n, &inside))
+        if (!rt__object_collect(o, ray, tr, 0, 0, &f, &n, &inside))
             return 0;
-        for (k = 0; k < n && tr->hits[k].t < 1; k++) {
+        for (k = f; k < f + n && tr->hits[k].t < 1; k++) {
             if (!s->has_transparency)
                 return 1;
             *keep = rt_color_mul(*keep, crossing(tr->hits[k].object));
