@@ -16,10 +16,14 @@
  * alone would (a leaf's box lies inside its ancestors'). */
 #include <float.h>
 #include <math.h>
+#include <stdint.h>
 #include "scene/scene.h"
 #include "shapes/sphere.h"
 #include "shapes/plane.h"
 #include "core/vector.h"
+#if defined(__SSE2__)
+#  include <emmintrin.h>
+#endif
 
 typedef struct packet {
     double o_near[3], o_far[3];    /* the start coordinate giving the least
@@ -45,6 +49,50 @@ static double packet_enter(const rt__bvh_node *n, const packet *p, double tmax)
     }
     return t0 <= t1 ? t0 : INFINITY;
 }
+
+/* packet_enter of the two children of an inner node at once, lane c for
+ * child c: the same operations, side by side.  With SSE2 (every x86-64)
+ * the lanes are one register's two doubles; the selects are masks, and
+ * max/min are MAXPD/MINPD, which return their second operand unless the
+ * first is greater (less), as packet_enter's comparisons do. */
+#if defined(__SSE2__)
+static void packet_enter2(const rt__bvh_node *l, const rt__bvh_node *r, const packet *p,
+                          double tmax, double t[2])
+{
+    const __m128d zero = _mm_setzero_pd(), slack = _mm_set1_pd(RT_BVH_SLAB_SLACK);
+    __m128d t0 = zero, t1 = _mm_set1_pd(tmax);
+    int a;
+    for (a = 0; a < 3; a++) {
+        const __m128d lo = _mm_set1_pd(p->inv_lo[a]), hi = _mm_set1_pd(p->inv_hi[a]);
+        __m128d fn = _mm_cvtps_pd(_mm_unpacklo_ps(_mm_load_ss(&l->lo[p->near[a]]),
+                                                  _mm_load_ss(&r->lo[p->near[a]])));
+        __m128d ff = _mm_cvtps_pd(_mm_unpacklo_ps(_mm_load_ss(&l->lo[p->far[a]]),
+                                                  _mm_load_ss(&r->lo[p->far[a]])));
+        __m128d dn = _mm_sub_pd(fn, _mm_set1_pd(p->o_near[a]));
+        __m128d df = _mm_sub_pd(ff, _mm_set1_pd(p->o_far[a]));
+        __m128d mn = _mm_cmpge_pd(dn, zero), mf = _mm_cmpge_pd(df, zero);
+        __m128d tn = _mm_mul_pd(dn, _mm_or_pd(_mm_and_pd(mn, lo), _mm_andnot_pd(mn, hi)));
+        __m128d tf = _mm_mul_pd(_mm_mul_pd(df, _mm_or_pd(_mm_and_pd(mf, hi),
+                                                          _mm_andnot_pd(mf, lo))),
+                                slack);
+        t0 = _mm_max_pd(tn, t0);
+        t1 = _mm_min_pd(tf, t1);
+    }
+    /* t0 <= t1 ? t0 : inf */
+    {
+        __m128d met = _mm_cmple_pd(t0, t1);
+        _mm_storeu_pd(t, _mm_or_pd(_mm_and_pd(met, t0),
+                                   _mm_andnot_pd(met, _mm_set1_pd(INFINITY))));
+    }
+}
+#else
+static void packet_enter2(const rt__bvh_node *l, const rt__bvh_node *r, const packet *p,
+                          double tmax, double t[2])
+{
+    t[0] = packet_enter(l, p, tmax);
+    t[1] = packet_enter(r, p, tmax);
+}
+#endif
 
 /* A packet's rays as arrays, for the loops the compiler vectorizes:
  * starts, directions, reciprocals (rt__bvh_ray_init's) and each ray's best
@@ -138,25 +186,53 @@ static int packet_is_tight(const packet *p)
     return 1;
 }
 
-static double farthest_best(const packet_rays *r, int n)
+/* The greatest of the rays' best times (never NaN, so the order in which
+ * the maximum is taken does not matter: 8 running maxima, for vectors). */
+static RT_VECTOR_CLONES double farthest_best(const packet_rays *r, int n)
 {
-    double m = r->best[0];
-    int i;
-    for (i = 1; i < n; i++)
-        m = r->best[i] > m ? r->best[i] : m;
-    return m;
+    double m[8];
+    int i = 0, k;
+    for (k = 0; k < 8; k++)
+        m[k] = r->best[0];
+    for (; i + 8 <= n; i += 8)
+        for (k = 0; k < 8; k++)
+            m[k] = r->best[i + k] > m[k] ? r->best[i + k] : m[k];
+    for (; i < n; i++)
+        m[0] = r->best[i] > m[0] ? r->best[i] : m[0];
+    for (k = 1; k < 8; k++)
+        m[0] = m[k] > m[0] ? m[k] : m[0];
+    return m[0];
 }
 
-/* gap[i] >= 0 exactly when ray i's own slab test of the box with near
- * faces fn and far faces ff meets it (rt__bvh_enter over [0, best]: the
- * same operations, with the face order common to the packet).  t0 is
- * never NaN nor below 0, t1 never NaN: t1 − t0 >= 0 exactly when
- * t0 <= t1 and t0 < inf, rt__bvh_enter's "met" (a difference of finite
- * doubles keeps its sign; inf − inf is NaN). */
-static RT_VECTOR_CLONES void leaf_gaps(const double fn[3], const double ff[3],
-                                       const packet_rays *r, int n, double *gap)
+/* Bit i set for each g[i] >= 0, i < n <= 64 (false for NaN).  gcc and
+ * clang do not vectorize the scalar form; SSE2 (every x86-64) compares two
+ * lanes and gathers their verdicts with one MOVMSKPD. */
+static uint64_t nonnegative_bits(const double *g, int n)
+{
+    uint64_t bits = 0;
+    int i = 0;
+#if defined(__SSE2__)
+    const __m128d zero = _mm_setzero_pd();
+    for (; i + 2 <= n; i += 2)
+        bits |= (uint64_t)_mm_movemask_pd(_mm_cmpge_pd(_mm_loadu_pd(g + i), zero)) << i;
+#endif
+    for (; i < n; i++)
+        bits |= (uint64_t)(g[i] >= 0) << i;
+    return bits;
+}
+
+/* Bit i of the result is set exactly when ray i's own slab test of the box
+ * with near faces fn and far faces ff meets it (rt__bvh_enter over
+ * [0, best]: the same operations, with the face order common to the
+ * packet).  t0 is never NaN nor below 0, t1 never NaN: t1 − t0 >= 0
+ * exactly when t0 <= t1 and t0 < inf, rt__bvh_enter's "met" (a difference
+ * of finite doubles keeps its sign; inf − inf is NaN).  A packet has at
+ * most 64 rays (RT_PACKET_MAX), one bit each. */
+static RT_VECTOR_CLONES uint64_t leaf_mask(const double fn[3], const double ff[3],
+                                           const packet_rays *r, int n)
 {
     const double nx = fn[0], ny = fn[1], nz = fn[2], fx = ff[0], fy = ff[1], fz = ff[2];
+    double gap[RT_PACKET_MAX];
     int i;
     for (i = 0; i < n; i++) {       /* selects, not branches */
         double t0 = 0, t1 = r->best[i], tn, tf;
@@ -174,25 +250,37 @@ static RT_VECTOR_CLONES void leaf_gaps(const double fn[3], const double ff[3],
         t1 = tf < t1 ? tf : t1;
         gap[i] = t1 - t0;
     }
+    return nonnegative_bits(gap, n);
+}
+
+/* The index of the lowest set bit of a nonzero b. */
+static int lowest_bit(uint64_t b)
+{
+#if defined(__GNUC__)
+    return __builtin_ctzll(b);
+#else
+    int i = 0;
+    while (!(b & 1)) { b >>= 1; i++; }
+    return i;
+#endif
 }
 
 /* The rays of the packet that enter leaf nd by their own slab tests: their
- * indices in idx, increasing; returns how many. */
+ * indices in idx, increasing; returns how many (the work is by the rays
+ * that enter, not by the packet's size). */
 static int leaf_enter(const rt__bvh_node *nd, const packet *p, const packet_rays *r, int n,
                       int *idx)
 {
     const float *f = nd->lo;
-    double fn[3], ff[3], gap[RT_PACKET_MAX];
+    double fn[3], ff[3];
+    uint64_t bits;
     int i, m = 0;
     for (i = 0; i < 3; i++) {
         fn[i] = f[p->near[i]];
         ff[i] = f[p->far[i]];
     }
-    leaf_gaps(fn, ff, r, n, gap);
-    for (i = 0; i < n; i++) {
-        idx[m] = i;
-        m += gap[i] >= 0;
-    }
+    for (bits = leaf_mask(fn, ff, r, n); bits != 0; bits &= bits - 1)
+        idx[m++] = lowest_bit(bits);
     return m;
 }
 
@@ -432,11 +520,11 @@ void rt__scene_closest_packet(const rt_scene *s, const rt_ray *rays, int n, int 
                 if (leaf_test(s, nd, rays, idx, m, &r, out, tr))
                     tmax = farthest_best(&r, n);
             } else {
-                double tl = packet_enter(&nodes[node + 1], &p, tmax);
-                double tr_ = packet_enter(&nodes[nd->index], &p, tmax);
-                if (tl < INFINITY) prefetch_leaf(s, &nodes[node + 1]);
-                if (tr_ < INFINITY) prefetch_leaf(s, &nodes[nd->index]);
-                if (rt__bvh_descend(node + 1, tl, nd->index, tr_, stack, &sp, &node))
+                double tc[2];
+                packet_enter2(&nodes[node + 1], &nodes[nd->index], &p, tmax, tc);
+                if (tc[0] < INFINITY) prefetch_leaf(s, &nodes[node + 1]);
+                if (tc[1] < INFINITY) prefetch_leaf(s, &nodes[nd->index]);
+                if (rt__bvh_descend(node + 1, tc[0], nd->index, tc[1], stack, &sp, &node))
                     continue;
             }
             if (!rt__bvh_pop(stack, &sp, tmax, &node))
