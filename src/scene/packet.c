@@ -60,14 +60,15 @@ static void packet_enter2(const rt__bvh_node *l, const rt__bvh_node *r, const pa
                           double tmax, double t[2])
 {
     const __m128d zero = _mm_setzero_pd(), slack = _mm_set1_pd(RT_BVH_SLAB_SLACK);
+    const float *fl = l->lo, *fr = r->lo;   /* lo then hi, as in packet_enter */
     __m128d t0 = zero, t1 = _mm_set1_pd(tmax);
     int a;
     for (a = 0; a < 3; a++) {
         const __m128d lo = _mm_set1_pd(p->inv_lo[a]), hi = _mm_set1_pd(p->inv_hi[a]);
-        __m128d fn = _mm_cvtps_pd(_mm_unpacklo_ps(_mm_load_ss(&l->lo[p->near[a]]),
-                                                  _mm_load_ss(&r->lo[p->near[a]])));
-        __m128d ff = _mm_cvtps_pd(_mm_unpacklo_ps(_mm_load_ss(&l->lo[p->far[a]]),
-                                                  _mm_load_ss(&r->lo[p->far[a]])));
+        __m128d fn = _mm_cvtps_pd(_mm_unpacklo_ps(_mm_load_ss(&fl[p->near[a]]),
+                                                  _mm_load_ss(&fr[p->near[a]])));
+        __m128d ff = _mm_cvtps_pd(_mm_unpacklo_ps(_mm_load_ss(&fl[p->far[a]]),
+                                                  _mm_load_ss(&fr[p->far[a]])));
         __m128d dn = _mm_sub_pd(fn, _mm_set1_pd(p->o_near[a]));
         __m128d df = _mm_sub_pd(ff, _mm_set1_pd(p->o_far[a]));
         __m128d mn = _mm_cmpge_pd(dn, zero), mf = _mm_cmpge_pd(df, zero);
