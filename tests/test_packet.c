@@ -280,6 +280,85 @@ static void plane_times_match_one_ray_at_a_time(void **state)
     assert_true(hits > 20000);
 }
 
+/* The finite-input plane times (z components only) are rt__plane_time's,
+ * bit for bit, for finite rays of every scale, parallel rays and rays
+ * starting on the plane. */
+static void finite_plane_times_match_one_ray_at_a_time(void **state)
+{
+    enum { N = 61 };
+    static const double odd[] = { 0.0, -0.0, 1e-310, -1e-310, 1e300, -1e300, DBL_MAX };
+    double s[3][N], c[3][N], t[N];
+    long hits = 0, misses = 0, round;
+    (void)state;
+    for (round = 0; round < 2000; round++) {
+        int i, a;
+        for (i = 0; i < N; i++)
+            for (a = 0; a < 3; a++) {
+                s[a][i] = uniform(-1, 1) * pow(10.0, uniform(-8, 8));
+                c[a][i] = uniform(-1, 1) * pow(10.0, uniform(-8, 8));
+                if ((round + i + a) % 11 == 0)
+                    s[a][i] = odd[(size_t)(round + i) % 7];
+                if ((round + 3 * i + a) % 13 == 0)
+                    c[a][i] = odd[(size_t)(round + 2 * i) % 7];
+            }
+        rt__plane_times_finite(N, s[2], c[2], t);
+        for (i = 0; i < N; i++) {
+            rt_ray g = rt_ray_make(rt_vec3_make(s[0][i], s[1][i], s[2][i]),
+                                   rt_vec3_make(c[0][i], c[1][i], c[2][i]));
+            double want;
+            if (rt__plane_time(&g, &want)) {
+                assert_true(t[i] == want);
+                hits++;
+            } else {
+                assert_true(isnan(t[i]));
+                misses++;
+            }
+        }
+    }
+    assert_true(hits > 20000 && misses > 20000);
+}
+
+/* Floors whose generic rays overflow in x or y (CTMs that shrink by about
+ * 1e-306, a similarity and a general one): one ray at a time finds no hit
+ * there when a generic component is not finite, and a packet must agree
+ * rather than take the z components' finite time; below them an ordinary
+ * floor is hit. */
+static void packets_over_a_floor_with_overflowing_generic_rays_match_one_by_one(void **state)
+{
+    rt_scene *s = NULL;
+    long hits = 0;
+    int i, k;
+    (void)state;
+    assert_int_equal(rt_scene_create(&s), RT_OK);
+    for (i = 0; i < 3; i++) {
+        rt_object *p = NULL;
+        rt_mat4 m = i == 0   ? rt_mat4_scale(rt_vec3_make(1e-306, 1e-306, 1e-306))
+                    : i == 1 ? rt_mat4_scale(rt_vec3_make(1e-306, 2e-306, 1e-306))
+                             : rt_mat4_translate(rt_vec3_make(0, 0, -5));
+        assert_int_equal(rt_object_create_plane(&p), RT_OK);
+        assert_int_equal(rt_object_set_transform(p, &m), RT_OK);
+        assert_int_equal(rt_scene_add_object(s, p), RT_OK);
+    }
+    for (i = 0; i < 40; i++) {      /* a BVH, so that packets are traced */
+        rt_object *o = NULL;
+        rt_mat4 m = rt_mat4_translate(rt_vec3_make(uniform(-20, 20), uniform(-20, 20),
+                                                   uniform(1, 20)));
+        assert_int_equal(rt_object_create_sphere(&o), RT_OK);
+        assert_int_equal(rt_object_set_transform(o, &m), RT_OK);
+        assert_int_equal(rt_scene_add_object(s, o), RT_OK);
+    }
+    assert_int_equal(rt_scene_commit(s), RT_OK);
+    for (k = 0; k < 200; k++) {
+        rt_ray rays[RT_PACKET_MAX];
+        rt_vec3 start = rt_vec3_make(uniform(-300, 300), uniform(-300, 300), uniform(2, 30));
+        rt_vec3 dir = rt_vec3_make(uniform(-1, 1), uniform(-1, 1), -1);
+        make_packet(rays, RT_PACKET_MAX, start, dir, 0.05);
+        check_packet(s, rays, RT_PACKET_MAX, &hits);
+    }
+    assert_true(hits > 5000);
+    rt_scene_destroy(s);
+}
+
 /* Spheres placed by similarities (the leaves' vector filter), a rotated and
  * a translated floor (the loose planes' vector times, general and
  * similarity CTM): camera-like packets and feelers, against one ray at a
@@ -423,6 +502,8 @@ int main(void)
         cmocka_unit_test(shadow_packets_match_one_feeler_at_a_time_bit_for_bit),
         cmocka_unit_test(sphere_packet_roots_are_the_one_ray_roots),
         cmocka_unit_test(plane_times_match_one_ray_at_a_time),
+        cmocka_unit_test(finite_plane_times_match_one_ray_at_a_time),
+        cmocka_unit_test(packets_over_a_floor_with_overflowing_generic_rays_match_one_by_one),
         cmocka_unit_test(packets_over_similar_spheres_and_floors_match_one_by_one),
         cmocka_unit_test(camera_grids_have_their_extremes_at_the_corners),
     };

@@ -326,6 +326,89 @@ static RT_VECTOR_CLONES void plane_times(int n, const double *const s[3],
     rt__plane_times(n, s, c, t);
 }
 
+/* The largest magnitude of the rays' start and direction components, or
+ * +inf when one is not finite (NaN included): each ray's, element by
+ * element, then 8 running maxima (loops the compiler vectorizes). */
+static RT_VECTOR_CLONES double packet_extent(const packet_rays *r, int n)
+{
+    double w[RT_PACKET_MAX], m[8];
+    int i = 0, k;
+    for (i = 0; i < n; i++) {
+        double e = fabs(r->o[0][i]), v;
+        v = fabs(r->o[1][i]); e = v > e ? v : e;
+        v = fabs(r->o[2][i]); e = v > e ? v : e;
+        v = fabs(r->d[0][i]); e = v > e ? v : e;
+        v = fabs(r->d[1][i]); e = v > e ? v : e;
+        v = fabs(r->d[2][i]); e = v > e ? v : e;
+        /* a NaN fails its comparison above: count it as infinite */
+        v = r->o[0][i] + r->o[1][i] + r->o[2][i] + r->d[0][i] + r->d[1][i] + r->d[2][i];
+        w[i] = v == v ? e : INFINITY;
+    }
+    for (k = 0; k < 8; k++)
+        m[k] = 0;
+    for (i = 0; i + 8 <= n; i += 8)
+        for (k = 0; k < 8; k++)
+            m[k] = w[i + k] > m[k] ? w[i + k] : m[k];
+    for (; i < n; i++)
+        m[0] = w[i] > m[0] ? w[i] : m[0];
+    for (k = 1; k < 8; k++)
+        m[0] = m[k] > m[0] ? m[k] : m[0];
+    return m[0];
+}
+
+/* Whether o's generic rays for a packet of extent `ext` (packet_extent)
+ * have only finite components: each is at most four terms of
+ * |entry| · max(ext, 1) (a similarity: (ext + |t|) · |1/s|), and four
+ * roundings grow that by less than 2, so 8 · b · max(ext, 1) <= DBL_MAX
+ * suffices, b the largest magnitude among the map's entries.  Written so
+ * that NaN or inf anywhere gives 0. */
+static int generic_rays_finite(const rt_object *o, double ext)
+{
+    double b = 0, e = ext > 1 ? ext : 1;
+    int a, k;
+    if (o->general) {
+        const rt_mat4 *m = &o->x.affine->inv;
+        for (a = 0; a < 3; a++)
+            for (k = 0; k < 4; k++)
+                b = fabs(m->m[a][k]) > b || m->m[a][k] != m->m[a][k] ? fabs(m->m[a][k]) : b;
+    } else {
+        for (a = 0; a < 3; a++)
+            e = fabs(o->x.sim.t[a]) + ext > e || o->x.sim.t[a] != o->x.sim.t[a]
+                    ? fabs(o->x.sim.t[a]) + ext : e;
+        b = fabs(o->x.sim.inv_s);
+    }
+    return 8.0 * b * e <= DBL_MAX;
+}
+
+/* The z components of o's generic rays (generic_rays' a = 2: the same
+ * operations). */
+static RT_VECTOR_CLONES void generic_rays_z(const rt_object *o, const packet_rays *r, int n,
+                                            double *gz, double *cz)
+{
+    int i;
+    if (o->general) {
+        const rt_mat4 *m = &o->x.affine->inv;
+        for (i = 0; i < n; i++) {
+            gz[i] = m->m[2][0] * r->o[0][i] + m->m[2][1] * r->o[1][i] +
+                    m->m[2][2] * r->o[2][i] + m->m[2][3];
+            cz[i] = m->m[2][0] * r->d[0][i] + m->m[2][1] * r->d[1][i] +
+                    m->m[2][2] * r->d[2][i];
+        }
+    } else {
+        const double k = o->x.sim.inv_s, tz = o->x.sim.t[2];
+        for (i = 0; i < n; i++) {
+            gz[i] = (r->o[2][i] - tz) * k;
+            cz[i] = r->d[2][i] * k;
+        }
+    }
+}
+
+static RT_VECTOR_CLONES void plane_times_finite(int n, const double *sz, const double *cz,
+                                                double *t)
+{
+    rt__plane_times_finite(n, sz, cz, t);
+}
+
 /* The closest-hit tests of the loose objects (unbounded: every ray meets
  * them), each ray in the order one ray alone would test them.  A plane (a
  * scene's floor) is tested for all rays at once: the generic rays formed
@@ -336,6 +419,7 @@ static void loose_test(const rt_scene *s, const rt_ray *rays, int n, const packe
     double gs[3][RT_PACKET_MAX], gc[3][RT_PACKET_MAX], t[RT_PACKET_MAX];
     const double *const sp[3] = { gs[0], gs[1], gs[2] };
     const double *const cp[3] = { gc[0], gc[1], gc[2] };
+    double ext = -1;                        /* packet_extent, when needed */
     size_t k;
     int i;
     for (k = 0; k < s->loose_count; k++) {
@@ -345,8 +429,15 @@ static void loose_test(const rt_scene *s, const rt_ray *rays, int n, const packe
                 rt__closest_test(o, &rays[i], tr, &out[i]);
             continue;
         }
-        generic_rays(o, r, n, gs, gc);
-        plane_times(n, sp, cp, t);
+        if (ext < 0)
+            ext = packet_extent(r, n);
+        if (generic_rays_finite(o, ext)) {  /* x and y play no part then */
+            generic_rays_z(o, r, n, gs[2], gc[2]);
+            plane_times_finite(n, gs[2], gc[2], t);
+        } else {
+            generic_rays(o, r, n, gs, gc);
+            plane_times(n, sp, cp, t);
+        }
         tr->stats.shape_tests[RT_SHAPE_PLANE] += (uint64_t)n;
         for (i = 0; i < n; i++)
             if (t[i] < out[i].hit.t) {      /* false for NaN: no hit */

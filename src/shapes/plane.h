@@ -58,4 +58,25 @@ static inline void rt__plane_times(int n, const double *const s[3], const double
         t[i] = u;
     }
 }
+
+/* rt__plane_times for rays whose every component is known to be finite:
+ * only the z components are read (sz[i], cz[i]).  With finite input the
+ * verdicts and times are rt__plane_time's: the same division where cz != 0,
+ * and no hit where cz = 0.  t must not overlap sz or cz. */
+static inline void rt__plane_times_finite(int n, const double *sz, const double *cz,
+                                          double *t)
+{
+    int i;
+    /* three loops: in one, gcc 12 sinks the division into a select's arm
+     * and gives up vectorizing (for finite sz, dividing by 1 raises no flag) */
+    for (i = 0; i < n; i++)
+        t[i] = cz[i] != 0 ? cz[i] : 1.0;
+    for (i = 0; i < n; i++)
+        t[i] = -sz[i] / t[i];
+    for (i = 0; i < n; i++) {
+        double u = cz[i] != 0 ? t[i] : NAN;
+        u = u > 0 ? u : NAN;
+        t[i] = fabs(u) <= DBL_MAX ? u : NAN;
+    }
+}
 #endif
