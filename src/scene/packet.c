@@ -137,19 +137,41 @@ static RT_VECTOR_CLONES void packet_rays_fill(packet_rays *r, const rt_ray *rays
  * finite reciprocal (then the rays are traced one by one).  A reciprocal is
  * never NaN, so the signs agree exactly when the least and the greatest
  * agree, and all are finite when those two are. */
+/* The least and greatest of v[0..n), n >= 1: NaN if v[0] is, other NaNs
+ * skipped (as a running "v[i] < lo ? v[i] : lo" from lo = v[0] does);
+ * 8 running extremes, for vectors (the extremes of a set do not depend
+ * on the order they are taken in). */
+static RT_VECTOR_CLONES void least_greatest(const double *v, int n, double *lo, double *hi)
+{
+    double l[8], h[8];
+    int i = 0, k;
+    for (k = 0; k < 8; k++)
+        l[k] = h[k] = v[0];
+    for (; i + 8 <= n; i += 8)
+        for (k = 0; k < 8; k++) {
+            l[k] = v[i + k] < l[k] ? v[i + k] : l[k];
+            h[k] = v[i + k] > h[k] ? v[i + k] : h[k];
+        }
+    for (; i < n; i++) {
+        l[0] = v[i] < l[0] ? v[i] : l[0];
+        h[0] = v[i] > h[0] ? v[i] : h[0];
+    }
+    for (k = 1; k < 8; k++) {
+        l[0] = l[k] < l[0] ? l[k] : l[0];
+        h[0] = h[k] > h[0] ? h[k] : h[0];
+    }
+    *lo = l[0];
+    *hi = h[0];
+}
+
 static int packet_make(packet *p, const packet_rays *r, int n)
 {
-    int i, a;
+    int a;
     for (a = 0; a < 3; a++) {
-        const double *inv = r->inv[a], *o = r->o[a];
-        double lo = inv[0], hi = inv[0], olo = o[0], ohi = o[0];
+        double lo, hi, olo, ohi;
         int pos;
-        for (i = 1; i < n; i++) {
-            lo = inv[i] < lo ? inv[i] : lo;
-            hi = inv[i] > hi ? inv[i] : hi;
-            olo = o[i] < olo ? o[i] : olo;       /* a NaN start is ignored */
-            ohi = o[i] > ohi ? o[i] : ohi;
-        }
+        least_greatest(r->inv[a], n, &lo, &hi);  /* a reciprocal is never NaN */
+        least_greatest(r->o[a], n, &olo, &ohi);  /* a NaN start is skipped */
         if ((lo < 0) != (hi < 0) || !(fabs(lo) <= DBL_MAX && fabs(hi) <= DBL_MAX))
             return 0;
         p->near[a] = lo < 0 ? 3 + a : a;         /* as rt__bvh_ray_init */
@@ -687,6 +709,7 @@ void rt__scene_shadow_packet(const rt_scene *s, const rt_ray *rays,
     packet p;
     const rt__bvh_node *nodes = s->bvh.nodes;
     uint32_t stack[RT_BVH_MAX_DEPTH];
+    double ext = -1;                       /* packet_extent, when needed */
     size_t k;
     int sp = 0, i, left = 0;
     uint32_t node = 0;
@@ -711,9 +734,16 @@ void rt__scene_shadow_packet(const rt_scene *s, const rt_ray *rays,
     for (k = 0; k < s->loose_count; k++) {
         const rt_object *o = s->loose[k];
         int planes = o->kind == RT_SHAPE_PLANE && o->casts_shadow;
-        if (planes) {
-            generic_rays(o, &r, n, gs, gc);
-            plane_times(n, gsp, gcp, t);
+        if (planes) {                      /* as in loose_test */
+            if (ext < 0)
+                ext = packet_extent(&r, n);
+            if (generic_rays_finite(o, ext)) {
+                generic_rays_z(o, &r, n, gs[2], gc[2]);
+                plane_times_finite(n, gs[2], gc[2], t);
+            } else {
+                generic_rays(o, &r, n, gs, gc);
+                plane_times(n, gsp, gcp, t);
+            }
         }
         for (i = 0; i < n; i++) {
             if (blocked[i] || o == (skip ? skip[i] : NULL))
@@ -731,22 +761,35 @@ void rt__scene_shadow_packet(const rt_scene *s, const rt_ray *rays,
         r.best[i] = blocked[i] ? -INFINITY : 1.0;
     }
     /* depth first, left child first: every feeler meets its leaves in the
-     * order one feeler alone would, so filtered light is the same product */
-    while (left > 0) {
-        const rt__bvh_node *nd = &nodes[node];
-        if (packet_enter(nd, &p, 1.0) < INFINITY) {
+     * order one feeler alone would, so filtered light is the same product.
+     * A node's two children are tested together (the packet test does not
+     * change as feelers are blocked, so when it is made does not matter);
+     * only those the packet meets are visited. */
+    if (left > 0 && packet_enter(&nodes[0], &p, 1.0) < INFINITY)
+        for (;;) {
+            const rt__bvh_node *nd = &nodes[node];
             if (nd->count > 0) {
                 left -= shadow_leaf(s, nd, &p, rays, skip, n, &r, tr, keep, blocked);
+                if (left == 0)
+                    break;
             } else {
-                stack[sp++] = nd->index;
-                node = node + 1;
-                continue;
+                double tc[2];
+                packet_enter2(&nodes[node + 1], &nodes[nd->index], &p, 1.0, tc);
+                if (tc[0] < INFINITY) {
+                    if (tc[1] < INFINITY)
+                        stack[sp++] = nd->index;
+                    node = node + 1;
+                    continue;
+                }
+                if (tc[1] < INFINITY) {
+                    node = nd->index;
+                    continue;
+                }
             }
+            if (sp == 0)
+                break;
+            node = stack[--sp];
         }
-        if (sp == 0)
-            break;
-        node = stack[--sp];
-    }
     for (i = 0; i < n; i++)
         if (!blocked[i])
             light[i] = rt_color_mul(light[i], keep[i]);
