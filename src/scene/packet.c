@@ -56,7 +56,7 @@ static double packet_enter(const rt__bvh_node *n, const packet *p, double tmax)
  * max/min are MAXPD/MINPD, which return their second operand unless the
  * first is greater (less), as packet_enter's comparisons do. */
 #if defined(__SSE2__)
-static void packet_enter2(const rt__bvh_node *l, const rt__bvh_node *r, const packet *p,
+static inline void packet_enter2(const rt__bvh_node *l, const rt__bvh_node *r, const packet *p,
                           double tmax, double t[2])
 {
     const __m128d zero = _mm_setzero_pd(), slack = _mm_set1_pd(RT_BVH_SLAB_SLACK);
@@ -87,7 +87,7 @@ static void packet_enter2(const rt__bvh_node *l, const rt__bvh_node *r, const pa
     }
 }
 #else
-static void packet_enter2(const rt__bvh_node *l, const rt__bvh_node *r, const packet *p,
+static inline void packet_enter2(const rt__bvh_node *l, const rt__bvh_node *r, const packet *p,
                           double tmax, double t[2])
 {
     t[0] = packet_enter(l, p, tmax);
@@ -105,14 +105,28 @@ typedef struct packet_rays {
 } packet_rays;
 
 /* rays[0..n) into r: the reciprocals as rt__bvh_ray_init forms them (a
- * component below DBL_MIN gives ±inf by its sign bit). */
-static RT_VECTOR_CLONES void packet_rays_fill(packet_rays *r, const rt_ray *rays, int n)
+ * component below DBL_MIN gives ±inf by its sign bit).  one_start: every
+ * ray starts at rays[0].start (a camera's), which is then copied out
+ * without reading the others. */
+static RT_VECTOR_CLONES void packet_rays_fill(packet_rays *r, const rt_ray *rays, int n,
+                                              int one_start)
 {
     int i, a;
+    if (one_start) {
+        const double x = rays[0].start.x, y = rays[0].start.y, z = rays[0].start.z;
+        for (i = 0; i < n; i++) {
+            r->o[0][i] = x;
+            r->o[1][i] = y;
+            r->o[2][i] = z;
+        }
+    } else {
+        for (i = 0; i < n; i++) {
+            r->o[0][i] = rays[i].start.x;
+            r->o[1][i] = rays[i].start.y;
+            r->o[2][i] = rays[i].start.z;
+        }
+    }
     for (i = 0; i < n; i++) {
-        r->o[0][i] = rays[i].start.x;
-        r->o[1][i] = rays[i].start.y;
-        r->o[2][i] = rays[i].start.z;
         r->d[0][i] = rays[i].dir.x;
         r->d[1][i] = rays[i].dir.y;
         r->d[2][i] = rays[i].dir.z;
@@ -608,7 +622,7 @@ void rt__scene_closest_packet(const rt_scene *s, const rt_ray *rays, int n, int 
             found[i] = rt__scene_closest_deferred(s, &rays[i], &out[i], tr);
         return;
     }
-    packet_rays_fill(&r, rays, n);
+    packet_rays_fill(&r, rays, n, grid_w > 0);
     if (grid_w > 0 && n % grid_w == 0 ? !packet_make_grid(&p, &r, n, grid_w)
                                       : !packet_make(&p, &r, n)) {
         for (i = 0; i < n; i++)
@@ -719,7 +733,7 @@ void rt__scene_shadow_packet(const rt_scene *s, const rt_ray *rays,
             blocked[i] = rt__scene_shadow_skip(s, &rays[i], skip ? skip[i] : NULL, tr, &light[i]);
         return;
     }
-    packet_rays_fill(&r, rays, n);
+    packet_rays_fill(&r, rays, n, 0);
     if (!packet_make(&p, &r, n) || !packet_is_tight(&p)) {
         for (i = 0; i < n; i++)
             blocked[i] = rt__scene_shadow_skip(s, &rays[i], skip ? skip[i] : NULL, tr, &light[i]);
