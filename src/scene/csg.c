@@ -1,5 +1,6 @@
 /* Boolean (CSG) objects: hit lists merged by inside/outside bookkeeping. */
 #include <float.h>
+#include <stdint.h>
 #include <string.h>
 #include "scene/object.h"
 
@@ -81,16 +82,17 @@ static int combine(rt_csg_op op, int in_a, int in_b)
  * the same change (else the last).  The hits come out in o's parent space:
  * with `normals`, each normal is taken out through o's CTM (a cut face of a
  * difference turned to face out of the result); without, normals are not
- * set.  Written field by field: a struct assignment became a `rep movs`,
- * whose start-up cost was the largest single item of the merge.
+ * set.  At most `limit` hits come out: the first ones of the whole list.
+ * Written field by field: a struct assignment became a `rep movs`, whose
+ * start-up cost was the largest single item of the merge.
  */
 static size_t merge(const rt_object *o, rt_hitinfo *h, size_t ia, size_t na, size_t ib,
-                    size_t nb, size_t out, int in_a, int in_b, int normals)
+                    size_t nb, size_t out, int in_a, int in_b, int normals, size_t limit)
 {
     const rt_csg_op op = o->u.csg->op;
     size_t i = 0, j = 0, m = 0;
     int res = combine(op, in_a, in_b);
-    while (i < na || j < nb) {
+    while ((i < na || j < nb) && m < limit) {
         /* the group starts at the earliest pending event */
         double t0 = (j >= nb || (i < na && h[ia + i].t <= h[ib + j].t)) ? h[ia + i].t : h[ib + j].t;
         double tol = RT_CSG_TIE_REL * fabs(t0);
@@ -147,7 +149,7 @@ static size_t merge(const rt_object *o, rt_hitinfo *h, size_t ia, size_t na, siz
 }
 
 int rt__object_collect(const rt_object *o, const rt_ray *ray, rt__trace *tr, size_t base,
-                       int normals, size_t *first, size_t *count, int *inside)
+                       int normals, size_t limit, size_t *first, size_t *count, int *inside)
 {
     rt_ray local = rt__object_generic_ray(o, ray);
     size_t fa, na, fb, nb, out;
@@ -199,17 +201,20 @@ int rt__object_collect(const rt_object *o, const rt_ray *ray, rt__trace *tr, siz
         meets_b = rt__bvh_enter(&g->box_b, &br, INFINITY) < INFINITY;
         /* a's list where it lands, b's after it (the scratch a used beyond
          * its list is free again), the merged list after b's */
-        if (meets_a && !rt__object_collect(g->a, &local, tr, base, normals, &fa, &na, &in_a))
+        /* an operand's whole list: every event can change the result */
+        if (meets_a &&
+            !rt__object_collect(g->a, &local, tr, base, normals, SIZE_MAX, &fa, &na, &in_a))
             return 0;
         fb = fa + na;
-        if (meets_b && !rt__object_collect(g->b, &local, tr, fb, normals, &fb, &nb, &in_b))
+        if (meets_b &&
+            !rt__object_collect(g->b, &local, tr, fb, normals, SIZE_MAX, &fb, &nb, &in_b))
             return 0;
         out = fb + nb;
         if (!rt__trace_reserve(tr, out + na + nb))
             return 0;
     }
     *first = out;
-    *count = merge(o, tr->hits, fa, na, fb, nb, out, in_a, in_b, normals);
+    *count = merge(o, tr->hits, fa, na, fb, nb, out, in_a, in_b, normals, limit);
     *inside = combine(o->u.csg->op, in_a, in_b);
     return 1;
 }

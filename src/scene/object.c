@@ -391,7 +391,7 @@ static rt_status boolean_hit(const rt_object *obj, const rt_ray *ray, rt_interse
     int inside;
     rt_status st = RT_OK;
     rt__trace_init(&tr);
-    if (!rt__object_collect(obj, ray, &tr, 0, 1, &f, &n, &inside))
+    if (!rt__object_collect(obj, ray, &tr, 0, 1, SIZE_MAX, &f, &n, &inside))
         st = tr.status;
     if (st == RT_OK)
         st = rt__intersection_reserve(list, n);

@@ -145,12 +145,13 @@ RT_INTERNAL int rt__shape_hit(const rt_object *o, const rt_ray *generic,
  * use): *count hits, increasing t, with `object` the leaf hit and, when
  * `normals` is nonzero, `normal` in the parent space (not normalised); the
  * point is not set, nor the normal without `normals` (a shadow feeler needs
- * only times and leaves).  *inside tells whether the ray starts inside the
- * solid.  Returns 0 (with tr->status set) when scratch space could not be
- * allocated. */
+ * only times and leaves).  A boolean object gives at most `limit` hits, the
+ * first ones (a leaf all of its few).  *inside tells whether the ray starts
+ * inside the solid.  Returns 0 (with tr->status set) when scratch space
+ * could not be allocated. */
 RT_INTERNAL int rt__object_collect(const rt_object *o, const rt_ray *ray, rt__trace *tr,
-                                   size_t base, int normals, size_t *first, size_t *count,
-                                   int *inside);
+                                   size_t base, int normals, size_t limit, size_t *first,
+                                   size_t *count, int *inside);
 
 /* Frees o and, for a boolean object, its operands (whoever owns it). */
 RT_INTERNAL void rt__object_free(rt_object *o);

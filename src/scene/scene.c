@@ -532,7 +532,7 @@ void rt__closest_test(const rt_object *o, const rt_ray *ray, rt__trace *tr, rt__
     if (o->kind == RT_SHAPE_BOOLEAN) {
         size_t f, n;
         int inside;
-        if (rt__object_collect(o, ray, tr, 0, 1, &f, &n, &inside) && n > 0 &&
+        if (rt__object_collect(o, ray, tr, 0, 1, 1, &f, &n, &inside) && n > 0 &&
             tr->hits[f].t < c->hit.t) {
             const rt_hitinfo *h = &tr->hits[f];   /* the point is set later */
             c->hit.t = h->t;
@@ -689,7 +689,9 @@ int rt__shadow_test(const rt_scene *s, const rt_object *o, const rt_ray *ray, rt
     if (o->kind == RT_SHAPE_BOOLEAN) {
         size_t f, n, k;
         int inside;
-        if (!rt__object_collect(o, ray, tr, 0, 0, &f, &n, &inside))
+        /* opaque: the first hit decides; else every crossing filters */
+        if (!rt__object_collect(o, ray, tr, 0, 0, s->has_transparency ? SIZE_MAX : 1, &f, &n,
+                                &inside))
             return 0;
         for (k = f; k < f + n && tr->hits[k].t < 1; k++) {
             if (!s->has_transparency)
