@@ -85,4 +85,26 @@ static inline double rt__dd_two_sqr(double a, double *e)
 }
 #endif
 
+/* The same two products with the error term from a fused multiply-add, for
+ * code compiled for a target that has the instruction (a function with
+ * __attribute__((target("fma"))) or inlined into one), where __builtin_fma
+ * is one instruction whatever FP_FAST_FMA says for the file.  The values are
+ * those of the split versions bit for bit: either way the error term is the
+ * exact a b − p (a double when the product does not underflow), and p is
+ * the same fl(a b).  GNU C only (gcc, clang). */
+#if defined(__GNUC__)
+static inline double rt__dd_two_prod_fma(double a, double b, double *e)
+{
+    double p = a * b;
+    *e = __builtin_fma(a, b, -p);
+    return p;
+}
+static inline double rt__dd_two_sqr_fma(double a, double *e)
+{
+    double p = a * a;
+    *e = __builtin_fma(a, a, -p);
+    return p;
+}
+#endif
+
 #endif /* RT_MATH_DD_H */

@@ -38,7 +38,26 @@
  */
 #include <float.h>
 #include "rt/shapes.h"
+#include "core/vector.h"
 #include "math/dd.h"
+
+/* Copies of the routine chosen by the CPU at run time (where the toolchain
+ * can build them: RT_VECTOR_CLONES_ON, core/vector.h): the polish's
+ * double-double products take their error term from a hardware fma instead
+ * of Dekker's split (~1/3 fewer operations per evaluation; the same exact
+ * error term, so the same values bit for bit), and the copies use the wider
+ * register file and three-operand instructions of their target.  Contraction
+ * stays off in every copy (CMakeLists.txt), so every other operation rounds
+ * as in the portable copy.  TORUS_FN: every function of the routine is
+ * inlined into each copy, so that the copy's target and the constant `hw`
+ * (1: hardware fma) reach all of it. */
+#if defined(RT_VECTOR_CLONES_ON)
+#  define TORUS_COPIES 1
+#  define TORUS_FN static inline __attribute__((always_inline))
+#else
+#  define TORUS_COPIES 0
+#  define TORUS_FN static
+#endif
 
 /* ---- tolerances: the only ones in this file --------------------------------
  * In the shifted unit-speed parameter u every candidate point lies in the
@@ -106,14 +125,14 @@ typedef struct torus_line {
 } torus_line;
 
 /* G = (ρ − 1)² + z² − r²: the tube's implicit function. */
-static double tube_g(double x, double y, double z, double r)
+TORUS_FN double tube_g(double x, double y, double z, double r)
 {
     double rho = sqrt(x * x + y * y);
     return (rho - 1.0) * (rho - 1.0) + (z - r) * (z + r);
 }
 
 /* F(u), F'(u), F''(u). */
-static double quartic(const torus_line *L, double u, double *d1, double *d2)
+TORUS_FN double quartic(const torus_line *L, double u, double *d1, double *d2)
 {
     double u2 = u * u;
     *d1 = (4.0 * u2 + 2.0 * L->p) * u + L->q;
@@ -122,7 +141,7 @@ static double quartic(const torus_line *L, double u, double *d1, double *d2)
 }
 
 /* The rounding-error bound of F(u); it grows with |u|. */
-static double quartic_err(const torus_line *L, double u)
+TORUS_FN double quartic_err(const torus_line *L, double u)
 {
     double u2 = u * u;
     return TORUS_EVAL_ERR * ((u2 + L->pm) * u2 + (L->qm * fabs(u) + L->sm));
@@ -131,7 +150,7 @@ static double quartic_err(const torus_line *L, double u)
 /* +1 / −1 when the computed F(u) = f is surely positive / negative (beyond
  * its error bound), 0 inside its noise.  The bound at the far end of
  * [lo, hi], ebmax, decides most calls without evaluating the bound at u. */
-static int f_sign(const torus_line *L, double f, double u)
+TORUS_FN int f_sign(const torus_line *L, double f, double u)
 {
     double eb;
     if (f > L->ebmax)
@@ -146,7 +165,7 @@ static int f_sign(const torus_line *L, double f, double u)
  * (values fa, fb there): the secant through the ends (it rescues a root
  * sitting next to an end, where bisection would crawl); bisection when that
  * fails too or was already used on the previous step. */
-static double fallback_iterate(double xn, double a, double b, double fa,
+TORUS_FN double fallback_iterate(double xn, double a, double b, double fa,
                                double fb, int *fell)
 {
     if (xn >= a && xn <= b) {    /* closed: a converged x may sit on an end */
@@ -173,7 +192,7 @@ static double fallback_iterate(double xn, double a, double b, double fa,
  * computed once per ray off the chain, leaves a product and a square root
  * between e and the guess (F'(e) itself, which the guess no longer waits
  * for, only chooses the end). */
-static double first_guess(const torus_line *L, double a, double b, double fa,
+TORUS_FN double first_guess(const torus_line *L, double a, double b, double fa,
                           double fb, int crit_a, int crit_b)
 {
     double x = 0.5 * (a + b);
@@ -196,7 +215,7 @@ static double first_guess(const torus_line *L, double a, double b, double fa,
 /* sqrt of the discriminant of the quadratic model f + f' h + f'' h² / 2 of
  * a function with values fe[] = f, f', f'' (−1 when it has no real root):
  * computed once per point, shared by the brackets on both sides of it. */
-static double model_sqrt(const double fe[3])
+TORUS_FN double model_sqrt(const double fe[3])
 {
     double disc = fe[1] * fe[1] - 2.0 * fe[0] * fe[2];
     return disc >= 0.0 ? sqrt(disc) : -1.0;
@@ -208,7 +227,7 @@ static double model_sqrt(const double fe[3])
  * (4th-order contact, e.g. a ray tangent to the top circle, where the
  * quadratic one fails) when that is nearer or the quadratic one is not in
  * (a, b).  Possibly outside (a, b): the caller checks. */
-static inline double model_root(double e, double dir, const double fe[3], double sd,
+TORUS_FN double model_root(double e, double dir, const double fe[3], double sd,
                          double a, double b)
 {
     double x = e - dir;
@@ -240,7 +259,7 @@ static inline double model_root(double e, double dir, const double fe[3], double
  * thin tori, where F ≈ 4 G is nearly quadratic across the tube); regula
  * falsi, then the midpoint, when it is not inside.  from_a: that end is a;
  * sd: model_sqrt() there. */
-static double root_guess(double a, double b, const double fa[3],
+TORUS_FN double root_guess(double a, double b, const double fa[3],
                          const double fb[3], int from_a, double sd)
 {
     double x = from_a ? model_root(a, 1.0, fa, sd, a, b)
@@ -259,7 +278,7 @@ static double root_guess(double a, double b, const double fa[3],
  * correction term is tame (|f f''| <= f'²; where the function is flat, e.g.
  * at 4th-order contact, a tiny Halley step says nothing about the distance
  * to the root).  The one home of that rule, for critical points and roots. */
-static double halley_step(double x, double f, double f1, double f2, int sa,
+TORUS_FN double halley_step(double x, double f, double f1, double f2, int sa,
                           double *a, double *b, double *fa, double *fb,
                           int *fell, int *done, double stop)
 {
@@ -280,7 +299,7 @@ static double halley_step(double x, double f, double f1, double f2, int sa,
  * search stops early at a point where F is surely beyond zero, F, F', F'' there
  * go to fx[] and *sgn gets the torus function's sign (else *sgn = 0: the
  * caller evaluates). */
-static double crit_refine(const torus_line *L, double a, double b, int sa,
+TORUS_FN double crit_refine(const torus_line *L, double a, double b, int sa,
                           double fa, double fb, int crit_a, int crit_b,
                           int convex, double fx[3], int *sgn)
 {
@@ -318,7 +337,7 @@ static double crit_refine(const torus_line *L, double a, double b, int sa,
 /* Sign of the torus function at P0 + d u (+1 outside, −1 inside, 0 on);
  * f[] = F(u), F'(u), F''(u); *noisy = 1 when F was inside its error bound
  * and G decided. */
-static int sign_at(const torus_line *L, double u, double f[3], int *noisy)
+TORUS_FN int sign_at(const torus_line *L, double u, double f[3], int *noisy)
 {
     double g;
     int sg;
@@ -333,7 +352,7 @@ static int sign_at(const torus_line *L, double u, double f[3], int *noisy)
 }
 
 /* G and its first two derivatives along P0 + d u at u = x. */
-static double tube_g_d(const torus_line *L, double x, double *g1, double *g2)
+TORUS_FN double tube_g_d(const torus_line *L, double x, double *g1, double *g2)
 {
     double px = L->P0.x + L->d.x * x, py = L->P0.y + L->d.y * x;
     double pz = L->P0.z + L->d.z * x;
@@ -352,7 +371,7 @@ static double tube_g_d(const torus_line *L, double x, double *g1, double *g2)
  * critical point of F, where G' ~ 0 and a plain Newton step would be thrown
  * far).  Only when that model has no root inside, safeguarded Newton on the
  * accurate tube function from `start`. */
-static double g_refine(const torus_line *L, double a, double b, int sa,
+TORUS_FN double g_refine(const torus_line *L, double a, double b, int sa,
                        double start)
 {
     double x, ga = 0.0, gb = 0.0, ge[3];
@@ -404,7 +423,7 @@ static double g_refine(const torus_line *L, double a, double b, int sa,
  * overlaps them instead of waiting for one root's last division before
  * starting the next.  Each root follows exactly the iteration it would
  * follow alone. */
-static void roots_refine(const torus_line *L, int nj, const int ia[],
+TORUS_FN void roots_refine(const torus_line *L, int nj, const int ia[],
                          const int ib[], const double pts[],
                          const double (*val)[3], const int sgn[], double u[])
 {
@@ -464,29 +483,41 @@ static void roots_refine(const torus_line *L, int nj, const int ia[],
  * where a double (or x87) evaluation loses it to cancellation.  Also
  * returns, in double, x, y, z at t (the leading parts), X·c, and v as
  * vh + vl (vh early on the chain, ~ε absolute; vh + vl to ~ε²). */
+/* The two products of math/dd.h, from the hardware fma when hw (a constant
+ * in each copy of the routine). */
+#if TORUS_COPIES
+#  define TORUS_TWO_PROD(hw, a, b, e) \
+    ((hw) ? rt__dd_two_prod_fma(a, b, e) : rt__dd_two_prod(a, b, e))
+#  define TORUS_TWO_SQR(hw, a, e) ((hw) ? rt__dd_two_sqr_fma(a, e) : rt__dd_two_sqr(a, e))
+#else
+#  define TORUS_TWO_PROD(hw, a, b, e) ((void)(hw), rt__dd_two_prod(a, b, e))
+#  define TORUS_TWO_SQR(hw, a, e) ((void)(hw), rt__dd_two_sqr(a, e))
+#endif
+
 typedef struct torus_dd {
     double r2h, r2l;             /* r² = r2h + r2l exactly               */
     double oh, ol;               /* 1 + r² to ~ε²                         */
 } torus_dd;
 
-static double torus_f_dd(double t, rt_vec3 S, rt_vec3 c, const torus_dd *K,
-                         rt_vec3 *X, double *xc, double *v, double *vlo)
+TORUS_FN double torus_f_dd(double t, rt_vec3 S, rt_vec3 c, const torus_dd *K,
+                           rt_vec3 *X, double *xc, double *v, double *vlo,
+                           int hw)
 {
     double px, pxe, py, pye, pz, pze, sx, sxe, sy, sye, sz, sze;
     double lx, ly, lz, ax, axe, ay, aye, az, aze, m, e1, m2, e2, vh, e3, vl;
     double v2, v2e, w, e4, f;
-    px = rt__dd_two_prod(c.x, t, &pxe);
-    py = rt__dd_two_prod(c.y, t, &pye);
-    pz = rt__dd_two_prod(c.z, t, &pze);
+    px = TORUS_TWO_PROD(hw, c.x, t, &pxe);
+    py = TORUS_TWO_PROD(hw, c.y, t, &pye);
+    pz = TORUS_TWO_PROD(hw, c.z, t, &pze);
     sx = rt__dd_two_sum(S.x, px, &sxe);
     sy = rt__dd_two_sum(S.y, py, &sye);
     sz = rt__dd_two_sum(S.z, pz, &sze);
     lx = sxe + pxe;
     ly = sye + pye;
     lz = sze + pze;
-    ax = rt__dd_two_sqr(sx, &axe);
-    ay = rt__dd_two_sqr(sy, &aye);
-    az = rt__dd_two_sqr(sz, &aze);
+    ax = TORUS_TWO_SQR(hw, sx, &axe);
+    ay = TORUS_TWO_SQR(hw, sy, &aye);
+    az = TORUS_TWO_SQR(hw, sz, &aze);
     axe += 2.0 * sx * lx;
     aye += 2.0 * sy * ly;
     aze += 2.0 * sz * lz;
@@ -498,7 +529,7 @@ static double torus_f_dd(double t, rt_vec3 S, rt_vec3 c, const torus_dd *K,
     vl = ((e1 + e2) + (e3 - K->ol)) + ((axe + aye) + aze);
     /* v² = vh² + vl (2 vh + vl) without renormalising v first (v may be ~0,
      * top circle: vl is then not small against vh, and vl² counts) */
-    v2 = rt__dd_two_sqr(vh, &v2e);
+    v2 = TORUS_TWO_SQR(hw, vh, &v2e);
     v2e += vl * (2.0 * vh + vl);
     /* z² − r² */
     w = rt__dd_two_sum(az, -K->r2h, &e4);
@@ -527,13 +558,13 @@ static double torus_f_dd(double t, rt_vec3 S, rt_vec3 c, const torus_dd *K,
  * the last (third-order) step is below TORUS_POLISH_TOL |t|.
  * *nrm: the outward normal ∇F/8 = (v x, v y, (v + 2) z)/2 (= ρ ∇G/2 on
  * the surface) at the start point (sub-ulp-of-r steps do not change it). */
-static double polish_t(double t, double ta, double tb, int sa, rt_vec3 S,
-                       rt_vec3 c, const torus_dd *K, rt_vec3 *nrm)
+TORUS_FN double polish_t(double t, double ta, double tb, int sa, rt_vec3 S,
+                         rt_vec3 c, const torus_dd *K, rt_vec3 *nrm, int hw)
 {
     double c2 = (c.x * c.x + c.y * c.y) + c.z * c.z;
     for (int it = 0; it < TORUS_POLISH_ITER; it++) {
         rt_vec3 X;
-        double xc, vh, vl, f = torus_f_dd(t, S, c, K, &X, &xc, &vh, &vl);
+        double xc, vh, vl, f = torus_f_dd(t, S, c, K, &X, &xc, &vh, &vl, hw);
         double v = vh + vl;
         /* F' from vh, which comes ~17 cycles before vh + vl on the chain;
          * its error, 4 |vl X·c| (~ε |c|), is kept below 1/16 of F' (else
@@ -596,7 +627,8 @@ static double polish_t(double t, double ta, double tb, int sa, rt_vec3 S,
     return t;
 }
 
-int rt_torus_hit(double r, const rt_ray *ray, rt_hitinfo hits[RT_TORUS_MAX_HITS])
+TORUS_FN int torus_hit(double r, const rt_ray *ray, rt_hitinfo hits[RT_TORUS_MAX_HITS],
+                       int hw)
 {
     const rt_vec3 S = ray->start, c = ray->dir;
     torus_line L;
@@ -825,7 +857,7 @@ int rt_torus_hit(double r, const rt_ray *ray, rt_hitinfo hits[RT_TORUS_MAX_HITS]
             for (int k = 0; k < nj_; k++)
                 tj[k] = polish_t((t0 + ju[k]) * icl, (t0 + pts[ja[k]]) * icl,
                                  (t0 + pts[jb[k]]) * icl, sgn[ja[k]], S, c, &K,
-                                 &nj[k]);
+                                 &nj[k], hw);
         }
         for (int k = 0; k < nj_; k++) {
             if (tj[k] > 0.0 && tj[k] <= DBL_MAX) {  /* |c| tiny: t may overflow */
@@ -840,4 +872,58 @@ int rt_torus_hit(double r, const rt_ray *ray, rt_hitinfo hits[RT_TORUS_MAX_HITS]
         }
     }
     return n;
+}
+
+/* The copies (see TORUS_COPIES at the top) and the choice among them: two
+ * tests of a bit that libgcc's start-up code set (before it has run, or
+ * without the features, the portable copy).  rt__torus_hit_copy: one copy
+ * by number (0 portable, 1 fma + AVX2, 2 fma + AVX-512), for the test that
+ * they agree bit for bit; -1 when this build or CPU has no such copy. */
+static int torus_hit_portable(double r, const rt_ray *ray,
+                              rt_hitinfo hits[RT_TORUS_MAX_HITS])
+{
+    return torus_hit(r, ray, hits, 0);
+}
+
+#if TORUS_COPIES
+__attribute__((target("avx2,fma")))
+static int torus_hit_fma(double r, const rt_ray *ray, rt_hitinfo hits[RT_TORUS_MAX_HITS])
+{
+    return torus_hit(r, ray, hits, 1);
+}
+
+__attribute__((target("avx512f,fma")))
+static int torus_hit_avx512(double r, const rt_ray *ray,
+                            rt_hitinfo hits[RT_TORUS_MAX_HITS])
+{
+    return torus_hit(r, ray, hits, 1);
+}
+#endif
+
+int rt__torus_hit_copy(int copy, double r, const rt_ray *ray,
+                       rt_hitinfo hits[RT_TORUS_MAX_HITS]);
+int rt__torus_hit_copy(int copy, double r, const rt_ray *ray,
+                       rt_hitinfo hits[RT_TORUS_MAX_HITS])
+{
+    if (copy == 0)
+        return torus_hit_portable(r, ray, hits);
+#if TORUS_COPIES
+    __builtin_cpu_init();
+    if (copy == 1 && __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma"))
+        return torus_hit_fma(r, ray, hits);
+    if (copy == 2 && __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("fma"))
+        return torus_hit_avx512(r, ray, hits);
+#endif
+    return -1;
+}
+
+int rt_torus_hit(double r, const rt_ray *ray, rt_hitinfo hits[RT_TORUS_MAX_HITS])
+{
+#if TORUS_COPIES
+    if (__builtin_cpu_supports("avx512f") && __builtin_cpu_supports("fma"))
+        return torus_hit_avx512(r, ray, hits);
+    if (__builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma"))
+        return torus_hit_fma(r, ray, hits);
+#endif
+    return torus_hit_portable(r, ray, hits);
 }
