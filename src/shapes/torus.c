@@ -415,60 +415,66 @@ TORUS_FN double g_refine(const torus_line *L, double a, double b, int sa,
     return x;
 }
 
-/* The roots of F in the brackets [pts[ia[k]], pts[ib[k]]], k < nj, where
- * the torus function has sign sgn[ia[k]] at the left end and the opposite
- * at the right; val[]: F, F', F'' at the points (F outside its rounding
- * noise at both ends).  Halley from the model guess, the brackets in
- * lock-step: the iterations of different roots are independent, so the core
- * overlaps them instead of waiting for one root's last division before
- * starting the next.  Each root follows exactly the iteration it would
- * follow alone. */
-TORUS_FN void roots_refine(const torus_line *L, int nj, const int ia[],
-                         const int ib[], const double pts[],
-                         const double (*val)[3], const int sgn[], double u[])
+/* The Halley iteration for the root of F in one bracket [a, b] whose ends
+ * are outside F's rounding noise (F of sign sa at a; fa, fb: F there),
+ * from u; active until it has converged or met F's noise (then the polish
+ * starts from the last iterate).  A struct of scalars, so that the
+ * iterations of the brackets run in lock-step (roots_refine) with their
+ * state in registers. */
+typedef struct torus_root {
+    double u, a, b, fa, fb;
+    int sa, fell, active;
+} torus_root;
+
+/* Start in [pts[ia], pts[ib]] from the model root at the end with the
+ * smaller |F| (sd: model_sqrt() there, which two brackets on either side of
+ * a critical point share; val[]: F, F', F'' at the points). */
+TORUS_FN void root_start(torus_root *R, const double pts[], const double (*val)[3],
+                         int ia, int ib, int sa, int from_a, double sd)
 {
-    double a[RT_TORUS_MAX_HITS], b[RT_TORUS_MAX_HITS];
-    double fa[RT_TORUS_MAX_HITS], fb[RT_TORUS_MAX_HITS];
-    int fell[RT_TORUS_MAX_HITS], active[RT_TORUS_MAX_HITS], left = nj;
-    double sd[RT_TORUS_MAX_HITS + 2];
-    int have_sd[RT_TORUS_MAX_HITS + 2] = { 0 };
-    for (int k = 0; k < nj; k++) {
-        /* the model at the end with the smaller |F|; a point between two
-         * brackets (a critical point between two roots) serves both */
-        int from_a = fabs(val[ia[k]][0]) <= fabs(val[ib[k]][0]);
-        int e = from_a ? ia[k] : ib[k];
-        if (!have_sd[e]) {
-            sd[e] = model_sqrt(val[e]);
-            have_sd[e] = 1;
-        }
-        a[k] = pts[ia[k]];
-        b[k] = pts[ib[k]];
-        u[k] = root_guess(a[k], b[k], val[ia[k]], val[ib[k]], from_a, sd[e]);
-        fa[k] = val[ia[k]][0];
-        fb[k] = val[ib[k]][0];
-        fell[k] = 0;
-        active[k] = 1;
+    R->a = pts[ia];
+    R->b = pts[ib];
+    R->u = root_guess(R->a, R->b, val[ia], val[ib], from_a, sd);
+    R->fa = val[ia][0];
+    R->fb = val[ib][0];
+    R->sa = sa;
+    R->fell = 0;
+    R->active = 1;
+}
+
+TORUS_FN void root_step(const torus_line *L, torus_root *R)
+{
+    double f1, f2, f = quartic(L, R->u, &f1, &f2);
+    int done;
+    if (f_sign(L, f, R->u) == 0) {  /* in F's noise: the polish finishes it */
+        R->active = 0;
+        return;
     }
-    for (int it = 0; it < TORUS_MAX_ITER && left > 0; it++) {
-        for (int k = 0; k < nj; k++) {
-            double f1, f2, f;
-            int done;
-            if (!active[k])
-                continue;
-            f = quartic(L, u[k], &f1, &f2);
-            if (f_sign(L, f, u[k]) == 0) {  /* in F's noise: G polishes later */
-                active[k] = 0;
-                left--;
-                continue;
-            }
-            u[k] = halley_step(u[k], f, f1, f2, sgn[ia[k]], &a[k], &b[k],
-                               &fa[k], &fb[k], &fell[k], &done,
-                               TORUS_ROOT_STOP);
-            if (done) {
-                active[k] = 0;
-                left--;
-            }
-        }
+    R->u = halley_step(R->u, f, f1, f2, R->sa, &R->a, &R->b, &R->fa, &R->fb,
+                       &R->fell, &done, TORUS_ROOT_STOP);
+    if (done)
+        R->active = 0;
+}
+
+/* The brackets' iterations in lock-step (up to RT_TORUS_MAX_HITS = 4 of
+ * them, the inactive ones skipped): they are independent, so the core
+ * overlaps them instead of waiting for one root's last division before
+ * starting the next; each root follows exactly the iteration it would
+ * follow alone.  Four named states, not an array, so that they stay in
+ * registers. */
+TORUS_FN void roots_refine(const torus_line *L, torus_root *R0, torus_root *R1,
+                           torus_root *R2, torus_root *R3)
+{
+    for (int it = 0; it < TORUS_MAX_ITER &&
+                     (R0->active || R1->active || R2->active || R3->active); it++) {
+        if (R0->active)
+            root_step(L, R0);
+        if (R1->active)
+            root_step(L, R1);
+        if (R2->active)
+            root_step(L, R2);
+        if (R3->active)
+            root_step(L, R3);
     }
 }
 
@@ -625,6 +631,46 @@ TORUS_FN double polish_t(double t, double ta, double tb, int sa, rt_vec3 S,
         t = tn;
     }
     return t;
+}
+
+/* The start of the refinement in the bracket [pts[ia], pts[ib]]: for a
+ * bracket with an end in F's noise the polish's start from G (R->active =
+ * 0); otherwise R set up for Halley from the model root at the end with the
+ * smaller |F|.  Returns model_sqrt() at that end (or -2 when none): a
+ * critical point between two brackets serves both (e_prev, sd_prev: the
+ * previous bracket's right end, and what it returned). */
+TORUS_FN double bracket_start(const torus_line *L, torus_root *R, const double pts[],
+                              const double (*val)[3], const int sgn[], const int noisy[],
+                              int ia, int ib, int e_prev, double sd_prev)
+{
+    int from_a, e;
+    double sd;
+    if (noisy[ia] || noisy[ib]) {
+        R->u = g_refine(L, pts[ia], pts[ib], sgn[ia], noisy[ia] ? pts[ia] : pts[ib]);
+        R->active = 0;
+        return -2.0;
+    }
+    from_a = fabs(val[ia][0]) <= fabs(val[ib][0]);
+    e = from_a ? ia : ib;
+    sd = e == e_prev && sd_prev != -2.0 ? sd_prev : model_sqrt(val[e]);
+    root_start(R, pts, val, ia, ib, sgn[ia], from_a, sd);
+    return e == ib ? sd : -2.0;
+}
+
+/* Appends the hit at t (unless t overflowed: |c| tiny) to hits[n]. */
+TORUS_FN int put_hit(rt_hitinfo hits[], int n, const rt_ray *ray, double t, rt_vec3 nrm,
+                     int entering)
+{
+    if (t > 0.0 && t <= DBL_MAX) {
+        rt_hitinfo *hp = &hits[n++];
+        hp->t = t;
+        hp->is_entering = entering;
+        hp->surface = 0;
+        hp->object = NULL;
+        hp->point = rt_ray_at(ray, t);
+        hp->normal = nrm;
+    }
+    return n;
 }
 
 TORUS_FN int torus_hit(double r, const rt_ray *ray, rt_hitinfo hits[RT_TORUS_MAX_HITS],
@@ -815,14 +861,14 @@ TORUS_FN int torus_hit(double r, const rt_ray *ray, rt_hitinfo hits[RT_TORUS_MAX
     }
 
     /* 4. one root per sign change between consecutive non-zero points:
-     * gather the brackets, refine them (F's together, G's one by one),
-     * then polish all and report them in order */
+     * gather the brackets, refine them (F's by Halley in lock-step, G's
+     * from its model), polish all, then report them in order (no store to
+     * hits[], which may alias *ray for all the compiler knows, before the
+     * last polish) */
     {
-        double ju[RT_TORUS_MAX_HITS], uf[RT_TORUS_MAX_HITS], tj[RT_TORUS_MAX_HITS];
-        rt_vec3 nj[RT_TORUS_MAX_HITS];
         int ja[RT_TORUS_MAX_HITS], jb[RT_TORUS_MAX_HITS];
-        int fa[RT_TORUS_MAX_HITS], fb[RT_TORUS_MAX_HITS], fk[RT_TORUS_MAX_HITS];
-        int last = 0, nj_ = 0, nf = 0;
+        int last = 0, nj_ = 0;
+        torus_dd K;
         for (int i = 1; i < np && nj_ < RT_TORUS_MAX_HITS; i++) {
             if (sgn[i] == 0 || sgn[i] == sgn[last]) {
                 if (sgn[i] != 0)
@@ -830,45 +876,47 @@ TORUS_FN int torus_hit(double r, const rt_ray *ray, rt_hitinfo hits[RT_TORUS_MAX
                 continue;
             }
             ja[nj_] = last;
-            jb[nj_] = i;
-            if (noisy[last] || noisy[i]) {
-                ju[nj_] = g_refine(&L, pts[last], pts[i], sgn[last],
-                                   noisy[last] ? pts[last] : pts[i]);
-            } else {            /* F's brackets: the lock-step refinement */
-                fa[nf] = last;
-                fb[nf] = i;
-                fk[nf++] = nj_;
-            }
-            nj_++;
+            jb[nj_++] = i;
             last = i;
         }
-        if (nf > 0) {
-            roots_refine(&L, nf, fa, fb, pts, (const double (*)[3])val, sgn, uf);
-            for (int k = 0; k < nf; k++)
-                ju[fk[k]] = uf[k];
-        }
-        /* 5. polish on F in double-double along the original ray */
         if (nj_ > 0) {
-            torus_dd K;
-            double e;
+            torus_root R0 = { 0 }, R1 = { 0 }, R2 = { 0 }, R3 = { 0 };
+            double ta = 0.0, tb = 0.0, tc_ = 0.0, td = 0.0, e;
+            rt_vec3 na, nb, nc, nd;
             K.r2h = rt__dd_two_sqr(r, &K.r2l);
             K.oh = rt__dd_fast_two_sum(1.0, K.r2h, &e);
             K.ol = e + K.r2l;
-            for (int k = 0; k < nj_; k++)
-                tj[k] = polish_t((t0 + ju[k]) * icl, (t0 + pts[ja[k]]) * icl,
-                                 (t0 + pts[jb[k]]) * icl, sgn[ja[k]], S, c, &K,
-                                 &nj[k], hw);
-        }
-        for (int k = 0; k < nj_; k++) {
-            if (tj[k] > 0.0 && tj[k] <= DBL_MAX) {  /* |c| tiny: t may overflow */
-                rt_hitinfo *hp = &hits[n++];
-                hp->t = tj[k];
-                hp->is_entering = sgn[jb[k]] < 0;
-                hp->surface = 0;
-                hp->object = NULL;
-                hp->point = rt_ray_at(ray, tj[k]);
-                hp->normal = nj[k];
-            }
+            double sd = bracket_start(&L, &R0, pts, (const double (*)[3])val, sgn,
+                                      noisy, ja[0], jb[0], -1, 0.0);
+            if (nj_ > 1)
+                sd = bracket_start(&L, &R1, pts, (const double (*)[3])val, sgn, noisy,
+                                   ja[1], jb[1], jb[0], sd);
+            if (nj_ > 2)
+                sd = bracket_start(&L, &R2, pts, (const double (*)[3])val, sgn, noisy,
+                                   ja[2], jb[2], jb[1], sd);
+            if (nj_ > 3)
+                (void)bracket_start(&L, &R3, pts, (const double (*)[3])val, sgn, noisy,
+                                    ja[3], jb[3], jb[2], sd);
+            roots_refine(&L, &R0, &R1, &R2, &R3);
+            /* 5. polish on F in double-double along the original ray */
+            ta = polish_t((t0 + R0.u) * icl, (t0 + pts[ja[0]]) * icl,
+                          (t0 + pts[jb[0]]) * icl, sgn[ja[0]], S, c, &K, &na, hw);
+            if (nj_ > 1)
+                tb = polish_t((t0 + R1.u) * icl, (t0 + pts[ja[1]]) * icl,
+                              (t0 + pts[jb[1]]) * icl, sgn[ja[1]], S, c, &K, &nb, hw);
+            if (nj_ > 2)
+                tc_ = polish_t((t0 + R2.u) * icl, (t0 + pts[ja[2]]) * icl,
+                               (t0 + pts[jb[2]]) * icl, sgn[ja[2]], S, c, &K, &nc, hw);
+            if (nj_ > 3)
+                td = polish_t((t0 + R3.u) * icl, (t0 + pts[ja[3]]) * icl,
+                              (t0 + pts[jb[3]]) * icl, sgn[ja[3]], S, c, &K, &nd, hw);
+            n = put_hit(hits, n, ray, ta, na, sgn[jb[0]] < 0);
+            if (nj_ > 1)
+                n = put_hit(hits, n, ray, tb, nb, sgn[jb[1]] < 0);
+            if (nj_ > 2)
+                n = put_hit(hits, n, ray, tc_, nc, sgn[jb[2]] < 0);
+            if (nj_ > 3)
+                n = put_hit(hits, n, ray, td, nd, sgn[jb[3]] < 0);
         }
     }
     return n;
