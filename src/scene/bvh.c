@@ -8,10 +8,13 @@
  * boxes and centre boxes are unions of bins and need no pass of their own)
  * and the partition.
  *
- * Threads.  Nodes of more than TASK_PRIMS prims (the "top") are split chunk
- * by chunk: every CHUNK_PRIMS prims are binned and partitioned on their own
- * and the chunks are merged in chunk order, so the result does not depend on
- * which thread did which chunk.  Below the top every subtree is a task built
+ * Threads.  Nodes of more than TASK_PRIMS prims (the "top") are split in
+ * jobs of about CHUNK_PRIMS prims: one pass a node, which moves each prim
+ * to its child's place in the other buffer and bins it for that child (the
+ * children's split axes and grids are known from the bins before the pass),
+ * so that below the root no top node needs a binning pass; the jobs' bins
+ * are merged in job order, so the result does not depend on which thread
+ * did which job.  Below the top every subtree is a task built
  * by one thread into its own slice of a scratch node array; the slices are
  * compacted in place, depth first, at the end.  Chunk and task boundaries only
  * depend on the input, never on the number of threads: the tree is the same
@@ -563,8 +566,18 @@ static void bounds_of(const prim *p, size_t n, box3 *b, box3 *cb)
 
 /* ---- subtrees: one thread each ------------------------------------------- */
 
+/* A run of a node's prims, [first, first + n) of the buffer they are in,
+ * binned on the node's split axis and bin grid: the top bins a node's
+ * children while it partitions it (one run per child and job), so that no
+ * node below the root needs a binning pass of its own. */
+typedef struct run {
+    size_t first, n;
+    bins B;
+} run;
+
 typedef struct task {
     size_t first, n;         /* prims[first .. first+n)                       */
+    size_t run0, runs;       /* its root's runs in the builder's array         */
     box3 box, cbox;
     int depth;
     double traverse;         /* the SAH cost of a node visit                  */
@@ -583,8 +596,11 @@ static void set_box(rt__bvh_node *node, const box3 *b)
     }
 }
 
+/* (root: the runs the top binned the subtree's root into, or NULL for a
+ * binning pass; nroot: how many) */
 static void build_subtree(task *t, prim *prims, size_t first, size_t n, const box3 *box,
-                          const box3 *cbox, int depth, int unit_costs)
+                          const box3 *cbox, int depth, int unit_costs, const run *root,
+                          size_t nroot)
 {
     size_t id = t->node_count++, mid;
     rt__bvh_node *node = &t->nodes[id];
@@ -602,9 +618,13 @@ static void build_subtree(task *t, prim *prims, size_t first, size_t n, const bo
     } else {
         bins B;
         const int a = longest_axis(cbox);
+        size_t r;
         bins_empty(&B);
         bin_scales(cbox, scale);
-        bins_add(&B, p, n, cbox, scale, unit_costs, a);
+        if (root == NULL)
+            bins_add(&B, p, n, cbox, scale, unit_costs, a);
+        for (r = 0; r < nroot; r++)   /* (in run order: the costs' sums) */
+            bins_merge(&B, &root[r].B);
         bins_costs(&B, unit_costs);
         choose_split(&B, a, box, n, depth, t->traverse, &s);
         mid = 0;
@@ -631,9 +651,9 @@ static void build_subtree(task *t, prim *prims, size_t first, size_t n, const bo
     }
     node->count = 0;
     node->axis = (uint16_t)s.axis;
-    build_subtree(t, prims, first, mid, &lb, &lc, depth + 1, unit_costs);
+    build_subtree(t, prims, first, mid, &lb, &lc, depth + 1, unit_costs, NULL, 0);
     t->nodes[id].index = (uint32_t)t->node_count;
-    build_subtree(t, prims, first + mid, n - mid, &rb, &rc, depth + 1, unit_costs);
+    build_subtree(t, prims, first + mid, n - mid, &rb, &rc, depth + 1, unit_costs, NULL, 0);
 }
 
 /* ---- a pool of workers that run numbered jobs ------------------------------ */
@@ -810,11 +830,16 @@ typedef struct top_node {
     size_t task, at;         /* the task; the index in the final array         */
 } top_node;
 
+/* One job of the top: at the start, the bounds of a chunk of CHUNK_PRIMS
+ * prims; then, a binning pass's chunk, or a group of consecutive runs of
+ * the node being split (at least CHUNK_PRIMS prims but in the last group),
+ * partitioned into the other buffer and binned for the children. */
 typedef struct chunk {
-    bins B;
     box3 box, cbox;          /* setup: bounds                                   */
-    size_t left;             /* items that went left                           */
     int unit;                /* setup: all its costs are 1                     */
+    size_t first, n;         /* the group's prims (in src)                      */
+    size_t left;             /* how many go left                               */
+    size_t lpos, rpos;       /* where its left and right ones go (in dst)      */
 } chunk;
 
 typedef struct builder {
@@ -830,15 +855,24 @@ typedef struct builder {
     size_t task_count, task_capacity;
     size_t *order;           /* tasks, biggest first                            */
     chunk *chunks;
+    run *runs;               /* every top node's and task root's runs          */
+    size_t run_count, run_capacity;
     pool pool;
-    /* the top node being split (read by the chunk jobs): its prims are in
-     * src and go to dst, the other buffer */
+    /* the top node being split (read by the jobs): its prims are in src
+     * and go to dst, the other buffer */
     prim *src, *dst;
-    size_t first, count, left_total;
+    size_t first, count;
+    size_t run0;             /* binning pass: its runs; split: the children's
+                                (left ones, then right ones, one per group)  */
+    size_t groups;
     int axis;                /* the axis binned                                */
     box3 cbox;
     float scale[3];
     split s;
+    bins B;                  /* its runs merged                                */
+    /* the children's bin grids, [0] right and [1] left (by goes-left) */
+    int child_axis[2];
+    float child_lo[2], child_scale[2];
 } builder;
 
 static size_t chunk_len(const builder *b, size_t c)
@@ -861,40 +895,72 @@ static void setup_job(void *arg, size_t c)
     bounds_of(b->prims + start, end - start, &ch->box, &ch->cbox);
 }
 
+/* The binning pass of a node the top has no runs for (the root, and the
+ * children of a count split): chunk c becomes run run0 + c. */
 static void bin_job(void *arg, size_t c)
 {
     builder *b = (builder *)arg;
-    chunk *ch = &b->chunks[c];
-    const prim *p = b->src + b->first + c * CHUNK_PRIMS;
-    bins_empty(&ch->B);
-    bins_add(&ch->B, p, chunk_len(b, c), &b->cbox, b->scale, b->unit, b->axis);
+    run *r = &b->runs[b->run0 + c];
+    r->first = b->first + c * CHUNK_PRIMS;
+    r->n = chunk_len(b, c);
+    bins_empty(&r->B);
+    bins_add(&r->B, b->src + r->first, r->n, &b->cbox, b->scale, b->unit, b->axis);
 }
 
-static void partition_job(void *arg, size_t c)
+/* Group g of the node being split: its prims to their places in dst (the
+ * groups' left parts in group order, then their right parts: the children
+ * are split from there, the buffers swapping roles at each level of the
+ * top), in order, each binned for the child it goes to on the way.  The
+ * destination and the child's bins are selected, not branched to: the
+ * side is a coin toss to the branch predictor. */
+static void scatter_job(void *arg, size_t g)
 {
     builder *b = (builder *)arg;
-    chunk *ch = &b->chunks[c];
-    ch->left = partition(b->src + b->first + c * CHUNK_PRIMS, chunk_len(b, c), &b->s, &b->cbox,
-                         b->scale);
-}
-
-/* Chunk c's left part and right part to their places in dst: all the
- * chunks' left parts in chunk order, then all their right parts (the
- * children are split from there: the buffers swap roles at each level of
- * the top instead of copying back). */
-static void gather_job(void *arg, size_t c)
-{
-    builder *b = (builder *)arg;
-    const chunk *ch = &b->chunks[c];
-    const prim *src = b->src + b->first + c * CHUNK_PRIMS;
-    prim *dst = b->dst + b->first;
-    size_t len = chunk_len(b, c), lpos = 0, rpos = b->left_total, k;
-    for (k = 0; k < c; k++) {
-        lpos += b->chunks[k].left;
-        rpos += chunk_len(b, k) - b->chunks[k].left;
+    const chunk *ch = &b->chunks[g];
+    const prim *restrict p = b->src + ch->first;
+    prim *restrict dst = b->dst;
+    const int a = b->axis, bin = b->s.bin, unit = b->unit;
+    const float lo = b->cbox.lo[a], sc = b->scale[a];
+    /* (the children's grids in locals: the stores into the bins could
+     * alias the builder's fields) */
+    const int ax[2] = {b->child_axis[0], b->child_axis[1]};
+    const float clo[2] = {b->child_lo[0], b->child_lo[1]};
+    const float csc[2] = {b->child_scale[0], b->child_scale[1]};
+    run *lr = &b->runs[b->run0 + g], *rr = &b->runs[b->run0 + b->groups + g];
+    bins *const side[2] = {&rr->B, &lr->B};   /* by goes-left */
+    size_t l = ch->lpos, r = ch->rpos, i;
+    lr->first = l;
+    lr->n = ch->left;
+    rr->first = r;
+    rr->n = ch->n - ch->left;
+    bins_empty(side[0]);
+    bins_empty(side[1]);
+    for (i = 0; i < ch->n; i++) {
+        float plo[4], phi[4], c[4];
+        int x, k, left;
+        bins *B;
+        size_t at, m;
+        memcpy(plo, (const char *)&p[i], sizeof plo);
+        memcpy(phi, (const char *)&p[i] + 2 * sizeof(float), sizeof phi);
+        RT_LANE_LOOP
+        for (x = 0; x < 4; x++)   /* (bins_add's centre: goes_left's, bit for bit) */
+            c[x] = 0.5f * plo[x] + 0.5f * phi[(x + 1) & 3];
+        left = bin_of(c[a], lo, sc) < bin;
+        /* (masks, not a select: gcc turns `left ? l : r` into a branch,
+         * mispredicted half the time; both positions stay in registers) */
+        m = (size_t)0 - (size_t)left;
+        at = r + ((l - r) & m);
+        l += (size_t)left;
+        r += (size_t)left ^ 1;
+        dst[at] = p[i];
+        B = side[left];
+        k = bin_of(c[ax[left]], clo[left], csc[left]);
+        B->n[k]++;
+        if (!unit)
+            B->cost[k] += p[i].cost;
+        bin_grow(&B->box[k], plo, phi);
+        bin_grow(&B->cen[k], c, c);
     }
-    memcpy(dst + lpos, src, ch->left * sizeof *src);
-    memcpy(dst + rpos, src + ch->left, (len - ch->left) * sizeof *src);
 }
 
 /* Task j's prims back from spare, where the top left them, before any
@@ -913,7 +979,8 @@ static void task_job(void *arg, size_t j)
     task *t = &b->tasks[b->order[j]];
     t->nodes = b->scratch + t->slice;
     t->node_count = 0;
-    build_subtree(t, b->prims, t->first, t->n, &t->box, &t->cbox, t->depth, b->unit);
+    build_subtree(t, b->prims, t->first, t->n, &t->box, &t->cbox, t->depth, b->unit,
+                  t->runs ? b->runs + t->run0 : NULL, t->runs);
 }
 
 static double traverse_cost(size_t n)
@@ -940,13 +1007,53 @@ static size_t new_top(builder *b)
     return b->top_count++;
 }
 
-/* The top over [first .. first+n) of prims (in_spare: of spare); returns 0
- * when out of memory. */
+/* The index of `count` new runs (SIZE_MAX when out of memory). */
+static size_t new_runs(builder *b, size_t count)
+{
+    if (b->run_capacity - b->run_count < count) {
+        size_t cap = b->run_capacity ? 2 * b->run_capacity : 256;
+        run *p;
+        while (cap - b->run_count < count)
+            cap *= 2;
+        p = rt__realloc_array(b->runs, cap, sizeof *p);
+        if (p == NULL)
+            return (size_t)-1;
+        b->runs = p;
+        b->run_capacity = cap;
+    }
+    b->run_count += count;
+    return b->run_count - count;
+}
+
+/* How many of run r's prims go left of split s. */
+static size_t run_left(const run *r, const split *s)
+{
+    size_t n = 0;
+    int k;
+    for (k = 0; k < s->bin; k++)
+        n += r->B.n[k];
+    return n;
+}
+
+/* The child grid of side `left` from its centre box. */
+static void child_grid(builder *b, int left, const box3 *cbox)
+{
+    float scale[3];
+    int a = longest_axis(cbox);
+    bin_scales(cbox, scale);
+    b->child_axis[left] = a;
+    b->child_lo[left] = cbox->lo[a];
+    b->child_scale[left] = scale[a];
+}
+
+/* The top over [first .. first+n) of prims (in_spare: of spare), binned
+ * in runs run0 .. run0+runs (none: not binned yet); returns 0 when out of
+ * memory. */
 static int build_top(builder *b, size_t first, size_t n, const box3 *box, const box3 *cbox,
-                     int depth, int in_spare)
+                     int depth, int in_spare, size_t run0, size_t runs)
 {
     prim *src = in_spare ? b->spare : b->prims;
-    size_t id = new_top(b), mid, c, nc = chunks_of(n);
+    size_t id = new_top(b), mid, c, r, g, at;
     box3 lb, rb, lc, rc;
     if (id == (size_t)-1)
         return 0;
@@ -963,6 +1070,8 @@ static int build_top(builder *b, size_t first, size_t n, const box3 *box, const 
         t = &b->tasks[b->task_count];
         t->first = first;
         t->n = n;
+        t->run0 = run0;
+        t->runs = runs;
         t->box = *box;
         t->cbox = *cbox;
         t->depth = depth;
@@ -984,11 +1093,19 @@ static int build_top(builder *b, size_t first, size_t n, const box3 *box, const 
     b->cbox = *cbox;
     b->axis = longest_axis(cbox);
     bin_scales(cbox, b->scale);
-    pool_run(&b->pool, bin_job, b, nc);
-    for (c = 1; c < nc; c++)
-        bins_merge(&b->chunks[0].B, &b->chunks[c].B);
-    bins_costs(&b->chunks[0].B, b->unit);
-    choose_split(&b->chunks[0].B, b->axis, box, n, depth, b->traverse, &b->s);
+    if (runs == 0) {
+        runs = chunks_of(n);
+        run0 = new_runs(b, runs);
+        if (run0 == (size_t)-1)
+            return 0;
+        b->run0 = run0;
+        pool_run(&b->pool, bin_job, b, runs);
+    }
+    bins_empty(&b->B);
+    for (r = 0; r < runs; r++)     /* (in run order: the costs' sums) */
+        bins_merge(&b->B, &b->runs[run0 + r].B);
+    bins_costs(&b->B, b->unit);
+    choose_split(&b->B, b->axis, box, n, depth, b->traverse, &b->s);
     box_empty(&lc);
     box_empty(&rc);
     if (b->s.bin == BINS) {   /* (n > TASK_PRIMS: never a leaf) */
@@ -997,15 +1114,45 @@ static int build_top(builder *b, size_t first, size_t n, const box3 *box, const 
         box_empty(&rb);
         bounds_of(src + first, mid, &lb, &lc);
         bounds_of(src + first + mid, n - mid, &rb, &rc);
+        run0 = runs = 0;       /* (the children are binned anew) */
     } else {
-        pool_run(&b->pool, partition_job, b, nc);
+        /* the runs in groups of at least CHUNK_PRIMS prims (the last may
+         * have fewer), each a job; where each group's prims go */
+        g = 0;
+        b->chunks[0].first = first;
+        b->chunks[0].n = b->chunks[0].left = 0;
+        for (r = 0; r < runs; r++) {
+            chunk *ch = &b->chunks[g];
+            ch->n += b->runs[run0 + r].n;
+            ch->left += run_left(&b->runs[run0 + r], &b->s);
+            if (ch->n >= CHUNK_PRIMS && r + 1 < runs) {
+                ch[1].first = ch->first + ch->n;
+                ch[1].n = ch[1].left = 0;
+                g++;
+            }
+        }
+        b->groups = g + 1;
         mid = 0;
-        for (c = 0; c < nc; c++)
+        for (c = 0; c < b->groups; c++)
             mid += b->chunks[c].left;
+        for (c = 0, at = first; c < b->groups; c++) {
+            b->chunks[c].lpos = at;
+            at += b->chunks[c].left;
+        }
+        for (c = 0; c < b->groups; c++) {
+            b->chunks[c].rpos = at;
+            at += b->chunks[c].n - b->chunks[c].left;
+        }
         lc = b->s.lcen;
         rc = b->s.rcen;
-        b->left_total = mid;
-        pool_run(&b->pool, gather_job, b, nc);
+        child_grid(b, 1, &lc);
+        child_grid(b, 0, &rc);
+        run0 = new_runs(b, 2 * b->groups);
+        if (run0 == (size_t)-1)
+            return 0;
+        b->run0 = run0;
+        pool_run(&b->pool, scatter_job, b, b->groups);
+        runs = b->groups;
         in_spare = !in_spare;
         lb = b->s.lbox;
         rb = b->s.rbox;
@@ -1013,10 +1160,11 @@ static int build_top(builder *b, size_t first, size_t n, const box3 *box, const 
     b->top[id].node.count = 0;
     b->top[id].node.axis = (uint16_t)b->s.axis;
     set_box(&b->top[id].node, box);
-    if (!build_top(b, first, mid, &lb, &lc, depth + 1, in_spare))
+    if (!build_top(b, first, mid, &lb, &lc, depth + 1, in_spare, run0, runs))
         return 0;
     b->top[id].node.index = (uint32_t)b->top_count;
-    return build_top(b, first + mid, n - mid, &rb, &rc, depth + 1, in_spare);
+    return build_top(b, first + mid, n - mid, &rb, &rc, depth + 1, in_spare,
+                     runs ? run0 + runs : 0, runs);
 }
 
 static void free_builder(builder *b)
@@ -1026,6 +1174,7 @@ static void free_builder(builder *b)
     rt__free(b->tasks);
     rt__free(b->order);
     rt__free(b->chunks);
+    rt__free(b->runs);
 }
 
 /* Sorts the task order biggest first (insertion sort on a few dozen; the
@@ -1085,7 +1234,8 @@ rt_status rt__bvh_build_prims(rt__bvh *bvh, rt__bvh_prim *prims, size_t n, int t
     b.pool.threads = 1;
     b.prims = prims;
     b.scratch = rt__bvh_alloc_large(2 * n, sizeof *b.scratch);
-    b.chunks = rt__realloc_array(NULL, chunks_of(n), sizeof *b.chunks);
+    /* (a node of m prims has at most m / CHUNK_PRIMS + 1 groups) */
+    b.chunks = rt__realloc_array(NULL, chunks_of(n) + 1, sizeof *b.chunks);
     if (b.scratch == NULL || b.chunks == NULL)
         goto fail;
     /* (prim and node are both 32 bytes of floats and integers: the scratch
@@ -1104,7 +1254,7 @@ rt_status rt__bvh_build_prims(rt__bvh *bvh, rt__bvh_prim *prims, size_t n, int t
         box_grow(&cbox, b.chunks[c].cbox.lo, b.chunks[c].cbox.hi);
         b.unit &= b.chunks[c].unit;
     }
-    if (!build_top(&b, 0, n, &box, &cbox, 0, 0))
+    if (!build_top(&b, 0, n, &box, &cbox, 0, 0, 0, 0))
         goto fail;
     /* (before the scratch array moves or gets nodes) */
     pool_run(&b.pool, copy_back_job, &b, b.task_count);
