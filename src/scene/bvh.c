@@ -173,31 +173,45 @@ static double box_area(const box3 *b)
 /* The float next below f (f neither -inf nor NaN): nextafterf(f, -inf),
  * without the library call (prim_set rounds six sides of every item at
  * commit: the calls were a sixth of commit's pass over 10^6 objects, perf
- * 2026-12-14). */
-static float float_below(float f)
+ * 2026-12-14), on the float's bits. */
+static uint32_t float_bits(float f)
 {
     uint32_t u;
     memcpy(&u, &f, sizeof u);
-    if (f == 0)
-        u = 0x80000001u;       /* either zero: -FLT_TRUE_MIN */
-    else if (f > 0)
-        u--;                   /* (+inf: FLT_MAX) */
-    else
-        u++;
+    return u;
+}
+
+static float bits_float(uint32_t u)
+{
+    float f;
     memcpy(&f, &u, sizeof f);
     return f;
+}
+
+/* The bits of the float next below the one of bits u, when `below`, else
+ * u.  Without branches: whether the conversion rounded up is a coin toss
+ * to the branch predictor (six of them an object in the bounds pass). */
+static uint32_t bits_below_if(uint32_t u, int below)
+{
+    const uint32_t zero = (uint32_t)0 - (uint32_t)((u << 1) == 0);   /* either zero */
+    const uint32_t take = (uint32_t)0 - (uint32_t)below;
+    /* magnitude one down when positive (+inf: FLT_MAX), one up when
+     * negative; either zero: -FLT_TRUE_MIN */
+    uint32_t d = u + ((u >> 31) << 1) - 1;
+    d = (d & ~zero) | (0x80000001u & zero);
+    return (d & take) | (u & ~take);
 }
 
 static float round_down(double v)
 {
     float f = (float)v;
-    return (double)f > v ? float_below(f) : f;
+    return bits_float(bits_below_if(float_bits(f), (double)f > v));
 }
 
 static float round_up(double v)
 {
-    float f = (float)v;
-    return (double)f < v ? -float_below(-f) : f;
+    float f = (float)v;   /* (the negation of the float below -f) */
+    return bits_float(bits_below_if(float_bits(-f), (double)f < v) ^ 0x80000000u);
 }
 
 /* The one definition of an item's centre (binning and partition must agree
@@ -212,10 +226,12 @@ static void centroid(const prim *p, float c[3])
 static int bin_of(float c, float lo, float scale)
 {
     float f = (c - lo) * scale;
-    /* clamp before converting: a NaN or huge f has no int value (float
-     * selects: no branch) */
+    /* clamp before converting: a NaN or huge f has no int value.  (gcc
+     * makes branches of these selects; each is taken the same way but for
+     * degenerate boxes, since the scale puts every centre of the node below
+     * BINS: clamping at BINS - 1 instead mispredicted in the last bin.) */
     f = f >= 0 ? f : 0;
-    f = f < BINS - 1 ? f : BINS - 1;
+    f = f < BINS ? f : BINS - 1;
     return (int)f;
 }
 
@@ -388,11 +404,12 @@ static void choose_split(const bins *B, int a, const box3 *box, size_t n, int de
  *     the noise (see docs/performance.md). */
 
 /* The choice of choose_split for n <= SMALL_PRIMS items, on the axis of
- * their centres' longest extent as there: p is left in that axis' order
- * and the left child's count is returned (s->bin is BINS for the count
- * split, else 0). */
-static size_t small_split(prim *p, size_t n, const box3 *box, int depth, double traverse,
-                          split *s)
+ * their centres' longest extent as there: for a binned split, p is copied
+ * in that axis' order to dst (which is p or does not overlap it); the left
+ * child's count is returned (s->bin is BINS for the count split, which
+ * moves nothing, else 0). */
+static size_t small_split(prim *p, prim *dst, size_t n, const box3 *box, int depth,
+                          double traverse, split *s)
 {
     float cen[SMALL_PRIMS][3], key[SMALL_PRIMS];
     unsigned char o[SMALL_PRIMS];
@@ -439,117 +456,100 @@ static size_t small_split(prim *p, size_t n, const box3 *box, int depth, double 
     rc = 0;
     for (j = n - 1; j > 0; j--) {
         double cost;
+        size_t better;
         bin_grow(&acc, row[o[j]].lo, row[o[j]].hi);
         rc += p[o[j]].cost;
         cost = traverse + (left_area[j - 1] * pre[j - 1] + bin_area(&acc) * rc) / area;
-        if (cost < best) {
-            best = cost;
-            best_j = j;
-            s->axis = a;
-            box_empty(&s->rbox);
-            box_grow_bin(&s->rbox, &acc);
-        }
+        /* (selects: which split wins is a coin toss to the predictor) */
+        better = (size_t)0 - (size_t)(cost < best);
+        best_j = (j & better) | (best_j & ~better);
+        best = cost < best ? cost : best;
     }
     if (n <= RT_BVH_MAX_LEAF && !(best < leaf_cost)) {
         s->axis = -1;
         return 0;
     }
-    if (s->axis < 0) {         /* no finite cost (infinite boxes) */
+    if (best_j == 0) {         /* no finite cost (infinite boxes) */
         s->axis = 0;
         s->bin = BINS;
         return n / 2;
     }
-    {
+    s->axis = a;
+    box_empty(&s->lbox);
+    box_empty(&s->rbox);
+    for (i = 0; i < best_j; i++)
+        box_grow(&s->lbox, p[o[i]].lo, p[o[i]].hi);
+    for (; i < n; i++)
+        box_grow(&s->rbox, p[o[i]].lo, p[o[i]].hi);
+    if (dst != p) {
+        for (i = 0; i < n; i++)
+            dst[i] = p[o[i]];
+    } else {
         prim tmp[SMALL_PRIMS];
-        box_empty(&s->lbox);
-        for (i = 0; i < n; i++) {
+        for (i = 0; i < n; i++)
             tmp[i] = p[o[i]];
-            if (i < best_j)
-                box_grow(&s->lbox, tmp[i].lo, tmp[i].hi);
-        }
         memcpy(p, tmp, n * sizeof *p);
     }
     return best_j;
 }
 
-/* Item p goes left of split s (on the axis' bin grid lo, sc). */
-static int goes_left(const prim *p, int a, float lo, float sc, int bin)
+/* The grid a node's children are binned on: axis[side], lo[side],
+ * scale[side] for the right (side 0) and the left child (side 1). */
+typedef struct child_grids {
+    int axis[2];
+    float lo[2], scale[2];
+} child_grids;
+
+static void child_grid(child_grids *g, int left, const box3 *cbox)
 {
-    return bin_of(0.5f * p->lo[a] + 0.5f * p->hi[a], lo, sc) < bin;
+    float scale[3];
+    int a = longest_axis(cbox);
+    bin_scales(cbox, scale);
+    g->axis[left] = a;
+    g->lo[left] = cbox->lo[a];
+    g->scale[left] = scale[a];
 }
 
-/* Partitions p[0..n) in place, the items whose centre falls in a bin below
- * s->bin first (Hoare's two-sided scan); returns their count.  (The
- * children's centre boxes come from the bins.) */
-static size_t partition_scan(prim *p, size_t n, const split *s, const box3 *cbox,
-                             const float scale[3])
+/* The partition of a node's n items p, on its split `bin` of axis a (grid
+ * lo, sc), into another buffer, the left ones to dst[l...] and the right
+ * ones to dst[r...], in order, each binned on the way for the child it
+ * goes to (side[1]: the left child's bins, side[0] the right's, both
+ * emptied by the caller; their grids g).  One pass instead of a partition
+ * and a binning pass for each child.  The destination and the bins are
+ * selected by masks and indices, never branched to: the side is a coin
+ * toss to the branch predictor (gcc turns `left ? l : r` into a branch). */
+static void scatter(const prim *restrict p, size_t n, prim *restrict dst, size_t l, size_t r,
+                    int a, float lo, float sc, int bin, bins *const side[2],
+                    const child_grids *g, int unit)
 {
-    const int a = s->axis, bin = s->bin;
-    const float lo = cbox->lo[a], sc = scale[a];
-    size_t i = 0, j = n;
-    for (;;) {
-        while (i < j && goes_left(&p[i], a, lo, sc, bin))
-            i++;
-        if (i == j)
-            break;
-        while (--j > i && !goes_left(&p[j], a, lo, sc, bin))
-            ;
-        if (j == i)
-            break;
-        {
-            prim t = p[i];
-            p[i] = p[j];
-            p[j] = t;
-        }
-        i++;
+    /* (the grids in locals: the stores into the bins could alias them) */
+    const int ax[2] = {g->axis[0], g->axis[1]};
+    const float clo[2] = {g->lo[0], g->lo[1]}, csc[2] = {g->scale[0], g->scale[1]};
+    size_t i;
+    for (i = 0; i < n; i++) {
+        float plo[4], phi[4], c[4];
+        int x, k, left;
+        bins *B;
+        size_t at, m;
+        memcpy(plo, (const char *)&p[i], sizeof plo);
+        memcpy(phi, (const char *)&p[i] + 2 * sizeof(float), sizeof phi);
+        RT_LANE_LOOP
+        for (x = 0; x < 4; x++)   /* (bins_add's centre, bit for bit) */
+            c[x] = 0.5f * plo[x] + 0.5f * phi[(x + 1) & 3];
+        left = bin_of(c[a], lo, sc) < bin;
+        m = (size_t)0 - (size_t)left;
+        at = r + ((l - r) & m);
+        l += (size_t)left;
+        r += (size_t)left ^ 1;
+        dst[at] = p[i];
+        B = side[left];
+        k = bin_of(c[ax[left]], clo[left], csc[left]);
+        B->n[k]++;
+        if (!unit)
+            B->cost[k] += p[i].cost;
+        bin_grow(&B->box[k], plo, phi);
+        bin_grow(&B->cen[k], c, c);
     }
-    return i;
-}
-
-/* The partition of partition_scan, block-wise: a block of PART_BLOCK items
- * at either end is classified without branches (the side of an item is a
- * coin toss to the branch predictor), noting the misplaced ones, which are
- * then swapped pairwise (Edelkamp and Weiß, "BlockQuicksort", 2016).  What
- * is left in the middle, fewer than two blocks and the unfinished block, is
- * scanned again. */
-#define PART_BLOCK 64        /* block offsets fit an unsigned char */
-static size_t partition(prim *p, size_t n, const split *s, const box3 *cbox, const float scale[3])
-{
-    const int a = s->axis, bin = s->bin;
-    const float lo = cbox->lo[a], sc = scale[a];
-    unsigned char offl[PART_BLOCK], offr[PART_BLOCK];
-    size_t l = 0, r = n, nl = 0, nr = 0, sl = 0, sr = 0, k, m;
-    while (r - l >= 2 * PART_BLOCK) {
-        if (nl == 0) {
-            sl = 0;
-            for (k = 0; k < PART_BLOCK; k++) {
-                offl[nl] = (unsigned char)k;
-                nl += (size_t)!goes_left(&p[l + k], a, lo, sc, bin);
-            }
-        }
-        if (nr == 0) {
-            sr = 0;
-            for (k = 0; k < PART_BLOCK; k++) {
-                offr[nr] = (unsigned char)k;
-                nr += (size_t)goes_left(&p[r - 1 - k], a, lo, sc, bin);
-            }
-        }
-        m = nl < nr ? nl : nr;
-        for (k = 0; k < m; k++) {
-            prim *x = &p[l + offl[sl + k]], *y = &p[r - 1 - offr[sr + k]], t = *x;
-            *x = *y;
-            *y = t;
-        }
-        nl -= m;
-        nr -= m;
-        sl += m;
-        sr += m;
-        if (nl == 0)
-            l += PART_BLOCK;
-        if (nr == 0)
-            r -= PART_BLOCK;
-    }
-    return l + partition_scan(p + l, r - l, s, cbox, scale);
 }
 
 /* Box and centroid box of p[0..n), grown into b and cb. */
@@ -596,43 +596,73 @@ static void set_box(rt__bvh_node *node, const box3 *b)
     }
 }
 
-/* (root: the runs the top binned the subtree's root into, or NULL for a
- * binning pass; nroot: how many) */
-static void build_subtree(task *t, prim *prims, size_t first, size_t n, const box3 *box,
-                          const box3 *cbox, int depth, int unit_costs, const run *root,
-                          size_t nroot)
+/* A subtree task's build on one thread: its nodes, and the thread's
+ * scratch (items, where a node's children are partitioned to, and bins). */
+typedef struct subtree {
+    task *t;
+    prim *prims;             /* the items' final places: the task's at t->first */
+    prim *scratch;           /* TASK_PRIMS: the task's item i at scratch[i - first] */
+    bins *stack;             /* SUBTREE_BINS: the bins of the nodes being built,
+                                two a depth                                  */
+    int unit;
+} subtree;
+
+/* Nodes are binned (above SMALL_PRIMS items) down to depth
+ * RT_BVH_MAX_DEPTH / 2, below which choose_split always takes the count
+ * split (so they need no bins): two bins a depth down to there. */
+#define SUBTREE_BINS (2 * (RT_BVH_MAX_DEPTH / 2 + 1))
+
+/* The subtree over items [first, first+n), which are in the scratch when
+ * in_scratch, else in place; B: the node's bins (its parent's pass filled
+ * them: valid) or where to bin it (not valid). */
+static void build_subtree(subtree *st, size_t first, size_t n, const box3 *box, const box3 *cbox,
+                          int depth, int in_scratch, bins *B, int valid)
 {
+    task *t = st->t;
     size_t id = t->node_count++, mid;
     rt__bvh_node *node = &t->nodes[id];
-    prim *p = prims + first;
+    prim *fin = st->prims + first, *other = st->scratch + (first - t->first);
+    prim *p = in_scratch ? other : fin;
     box3 lb, rb, lc, rc;
     split s;
     float scale[3];
+    bins *cb[2] = {NULL, NULL};   /* the children's bins (right, left) */
+    int moved = 0;                /* the children are in the other buffer */
     set_box(node, box);
     node->axis = 0;
     box_empty(&lc);
     box_empty(&rc);
     if (n <= SMALL_PRIMS) {
-        /* (the children's centre boxes are not needed: they are small) */
-        mid = small_split(p, n, box, depth, t->traverse, &s);
+        /* (the children's centre boxes are not needed: they are small; a
+         * binned split leaves the items in place) */
+        mid = small_split(p, fin, n, box, depth, t->traverse, &s);
+        if (s.axis >= 0 && s.bin != BINS)
+            in_scratch = 0;
+    } else if (depth >= RT_BVH_MAX_DEPTH / 2) {
+        s.axis = 0;            /* (choose_split's verdict for any bins) */
+        s.bin = BINS;
+        mid = 0;
     } else {
-        bins B;
         const int a = longest_axis(cbox);
-        size_t r;
-        bins_empty(&B);
         bin_scales(cbox, scale);
-        if (root == NULL)
-            bins_add(&B, p, n, cbox, scale, unit_costs, a);
-        for (r = 0; r < nroot; r++)   /* (in run order: the costs' sums) */
-            bins_merge(&B, &root[r].B);
-        bins_costs(&B, unit_costs);
-        choose_split(&B, a, box, n, depth, t->traverse, &s);
+        if (!valid) {
+            bins_empty(B);
+            bins_add(B, p, n, cbox, scale, st->unit, a);
+        }
+        bins_costs(B, st->unit);
+        choose_split(B, a, box, n, depth, t->traverse, &s);
         mid = 0;
     }
     if (s.axis < 0) {
+        if (in_scratch)        /* (leaves index the final places) */
+            memcpy(fin, p, n * sizeof *p);
         node->index = (uint32_t)first;
         node->count = (uint16_t)n;
         return;
+    }
+    if (depth + 1 <= RT_BVH_MAX_DEPTH / 2) {
+        cb[1] = &st->stack[2 * (depth + 1)];
+        cb[0] = cb[1] + 1;
     }
     if (s.bin == BINS) {
         mid = n / 2;
@@ -642,23 +672,38 @@ static void build_subtree(task *t, prim *prims, size_t first, size_t n, const bo
         bounds_of(p + mid, n - mid, &rb, &rc);
     } else {
         if (n > SMALL_PRIMS) {
-            mid = partition(p, n, &s, cbox, scale);
+            const int a = s.axis;
+            child_grids g;
+            size_t k;
+            mid = 0;
+            for (k = 0; k < (size_t)s.bin; k++)
+                mid += B->n[k];
             lc = s.lcen;
             rc = s.rcen;
+            child_grid(&g, 1, &lc);
+            child_grid(&g, 0, &rc);
+            bins_empty(cb[0]);   /* (depth < RT_BVH_MAX_DEPTH / 2 here) */
+            bins_empty(cb[1]);
+            scatter(p, n, in_scratch ? fin : other, 0, mid, a, cbox->lo[a], scale[a], s.bin, cb,
+                    &g, st->unit);
+            in_scratch = !in_scratch;
+            moved = 1;
         }
         lb = s.lbox;
         rb = s.rbox;
     }
     node->count = 0;
     node->axis = (uint16_t)s.axis;
-    build_subtree(t, prims, first, mid, &lb, &lc, depth + 1, unit_costs, NULL, 0);
+    build_subtree(st, first, mid, &lb, &lc, depth + 1, in_scratch, cb[1], moved);
     t->nodes[id].index = (uint32_t)t->node_count;
-    build_subtree(t, prims, first + mid, n - mid, &rb, &rc, depth + 1, unit_costs, NULL, 0);
+    build_subtree(st, first + mid, n - mid, &rb, &rc, depth + 1, in_scratch, cb[0], moved);
 }
 
 /* ---- a pool of workers that run numbered jobs ------------------------------ */
 
-typedef void (*job_fn)(void *arg, size_t job);
+/* (worker: which of the pool's threads runs the job, 0 the caller's, for
+ * per-thread scratch) */
+typedef void (*job_fn)(void *arg, size_t job, int worker);
 
 typedef struct pool {
     int threads;             /* workers started + the caller                  */
@@ -671,19 +716,20 @@ typedef struct pool {
     void *arg;
     size_t jobs, next, finished;
     pthread_t ids[MAX_THREADS];
+    struct pool_worker { struct pool *P; int index; } slot[MAX_THREADS];
 #endif
 } pool;
 
 #ifdef RT_HAVE_THREADS
 /* Takes jobs until none is left; called and returns with the lock held. */
-static void take_jobs(pool *P)
+static void take_jobs(pool *P, int index)
 {
     while (P->next < P->jobs) {
         size_t j = P->next++;
         job_fn fn = P->fn;
         void *arg = P->arg;
         pthread_mutex_unlock(&P->lock);
-        fn(arg, j);
+        fn(arg, j, index);
         pthread_mutex_lock(&P->lock);
         if (++P->finished == P->jobs)
             pthread_cond_signal(&P->done);
@@ -692,7 +738,8 @@ static void take_jobs(pool *P)
 
 static void *worker(void *arg)
 {
-    pool *P = (pool *)arg;
+    const struct pool_worker *w = (const struct pool_worker *)arg;
+    pool *P = w->P;
     unsigned seen = 0;
     pthread_mutex_lock(&P->lock);
     for (;;) {
@@ -701,7 +748,7 @@ static void *worker(void *arg)
         if (P->quit)
             break;
         seen = P->generation;
-        take_jobs(P);
+        take_jobs(P, w->index);
     }
     pthread_mutex_unlock(&P->lock);
     return NULL;
@@ -736,9 +783,14 @@ static void pool_start(pool *P, int threads)
         pthread_mutex_destroy(&P->lock);
         return;
     }
-    while (P->threads < threads &&
-           pthread_create(&P->ids[P->threads - 1], NULL, worker, P) == 0)
+    for (;;) {
+        struct pool_worker *w = &P->slot[P->threads - 1];
+        w->P = P;
+        w->index = P->threads;
+        if (P->threads >= threads || pthread_create(&P->ids[P->threads - 1], NULL, worker, w) != 0)
+            break;
         P->threads++;
+    }
     if (P->threads == 1) {
         pthread_cond_destroy(&P->done);
         pthread_cond_destroy(&P->go);
@@ -770,7 +822,7 @@ static void pool_run_side(pool *P, job_fn fn, void *arg, size_t jobs, void (*sid
             side(side_arg);
             pthread_mutex_lock(&P->lock);
         }
-        take_jobs(P);
+        take_jobs(P, 0);
         while (P->finished < P->jobs)
             pthread_cond_wait(&P->done, &P->lock);
         pthread_mutex_unlock(&P->lock);
@@ -782,7 +834,7 @@ static void pool_run_side(pool *P, job_fn fn, void *arg, size_t jobs, void (*sid
     if (side != NULL)
         side(side_arg);
     for (j = 0; j < jobs; j++)
-        fn(arg, j);
+        fn(arg, j, 0);
 }
 
 static void pool_run(pool *P, job_fn fn, void *arg, size_t jobs)
@@ -811,15 +863,37 @@ static void pool_stop(pool *P)
     P->threads = 1;
 }
 
+typedef struct parallel_call {
+    void (*fn)(void *arg, size_t job);
+    void *arg;
+} parallel_call;
+
+static void parallel_job(void *arg, size_t job, int worker)
+{
+    const parallel_call *c = (const parallel_call *)arg;
+    (void)worker;
+    c->fn(c->arg, job);
+}
+
 void rt__bvh_parallel(int threads, void (*fn)(void *arg, size_t job), void *arg, size_t jobs)
 {
     pool P;
+    parallel_call c;
+    c.fn = fn;
+    c.arg = arg;
     P.threads = 1;
     if (jobs > 1)
         pool_start(&P, threads);
-    pool_run(&P, fn, arg, jobs);
+    pool_run(&P, parallel_job, &c, jobs);
     pool_stop(&P);
 }
+
+/* The bins of build_subtree in a thread's scratch, in nodes of the
+ * scratch array (after the thread's prims: as many as the largest task,
+ * min(n, TASK_PRIMS); prims and nodes are both 32 bytes). */
+#define WORKER_BIN_NODES \
+    ((SUBTREE_BINS * sizeof(bins) + sizeof(rt__bvh_node) - 1) / sizeof(rt__bvh_node))
+typedef char prim_node_size_check[sizeof(prim) == sizeof(rt__bvh_node) ? 1 : -1];
 
 /* ---- the whole build --------------------------------------------------------- */
 
@@ -865,14 +939,15 @@ typedef struct builder {
     size_t run0;             /* binning pass: its runs; split: the children's
                                 (left ones, then right ones, one per group)  */
     size_t groups;
+    size_t worker_prims;     /* prims in each thread's task scratch, which is
+                                at the start of scratch (before the slices) */
+    size_t workers;          /* the slices' start: the threads' scratch size */
     int axis;                /* the axis binned                                */
     box3 cbox;
     float scale[3];
     split s;
     bins B;                  /* its runs merged                                */
-    /* the children's bin grids, [0] right and [1] left (by goes-left) */
-    int child_axis[2];
-    float child_lo[2], child_scale[2];
+    child_grids grids;       /* the children's */
 } builder;
 
 static size_t chunk_len(const builder *b, size_t c)
@@ -881,9 +956,10 @@ static size_t chunk_len(const builder *b, size_t c)
     return b->count - start < CHUNK_PRIMS ? b->count - start : CHUNK_PRIMS;
 }
 
-static void setup_job(void *arg, size_t c)
+static void setup_job(void *arg, size_t c, int worker)
 {
     builder *b = (builder *)arg;
+    (void)worker;
     chunk *ch = &b->chunks[c];
     size_t i, start = c * CHUNK_PRIMS, end = start + chunk_len(b, c);
     int unit = 1;
@@ -897,9 +973,10 @@ static void setup_job(void *arg, size_t c)
 
 /* The binning pass of a node the top has no runs for (the root, and the
  * children of a count split): chunk c becomes run run0 + c. */
-static void bin_job(void *arg, size_t c)
+static void bin_job(void *arg, size_t c, int worker)
 {
     builder *b = (builder *)arg;
+    (void)worker;
     run *r = &b->runs[b->run0 + c];
     r->first = b->first + c * CHUNK_PRIMS;
     r->n = chunk_len(b, c);
@@ -913,74 +990,61 @@ static void bin_job(void *arg, size_t c)
  * top), in order, each binned for the child it goes to on the way.  The
  * destination and the child's bins are selected, not branched to: the
  * side is a coin toss to the branch predictor. */
-static void scatter_job(void *arg, size_t g)
+static void scatter_job(void *arg, size_t g, int worker)
 {
     builder *b = (builder *)arg;
     const chunk *ch = &b->chunks[g];
-    const prim *restrict p = b->src + ch->first;
-    prim *restrict dst = b->dst;
-    const int a = b->axis, bin = b->s.bin, unit = b->unit;
-    const float lo = b->cbox.lo[a], sc = b->scale[a];
-    /* (the children's grids in locals: the stores into the bins could
-     * alias the builder's fields) */
-    const int ax[2] = {b->child_axis[0], b->child_axis[1]};
-    const float clo[2] = {b->child_lo[0], b->child_lo[1]};
-    const float csc[2] = {b->child_scale[0], b->child_scale[1]};
     run *lr = &b->runs[b->run0 + g], *rr = &b->runs[b->run0 + b->groups + g];
-    bins *const side[2] = {&rr->B, &lr->B};   /* by goes-left */
-    size_t l = ch->lpos, r = ch->rpos, i;
-    lr->first = l;
+    bins *side[2];
+    (void)worker;
+    side[0] = &rr->B;
+    side[1] = &lr->B;
+    lr->first = ch->lpos;
     lr->n = ch->left;
-    rr->first = r;
+    rr->first = ch->rpos;
     rr->n = ch->n - ch->left;
     bins_empty(side[0]);
     bins_empty(side[1]);
-    for (i = 0; i < ch->n; i++) {
-        float plo[4], phi[4], c[4];
-        int x, k, left;
-        bins *B;
-        size_t at, m;
-        memcpy(plo, (const char *)&p[i], sizeof plo);
-        memcpy(phi, (const char *)&p[i] + 2 * sizeof(float), sizeof phi);
-        RT_LANE_LOOP
-        for (x = 0; x < 4; x++)   /* (bins_add's centre: goes_left's, bit for bit) */
-            c[x] = 0.5f * plo[x] + 0.5f * phi[(x + 1) & 3];
-        left = bin_of(c[a], lo, sc) < bin;
-        /* (masks, not a select: gcc turns `left ? l : r` into a branch,
-         * mispredicted half the time; both positions stay in registers) */
-        m = (size_t)0 - (size_t)left;
-        at = r + ((l - r) & m);
-        l += (size_t)left;
-        r += (size_t)left ^ 1;
-        dst[at] = p[i];
-        B = side[left];
-        k = bin_of(c[ax[left]], clo[left], csc[left]);
-        B->n[k]++;
-        if (!unit)
-            B->cost[k] += p[i].cost;
-        bin_grow(&B->box[k], plo, phi);
-        bin_grow(&B->cen[k], c, c);
-    }
+    scatter(b->src + ch->first, ch->n, b->dst, ch->lpos, ch->rpos, b->axis, b->cbox.lo[b->axis],
+            b->scale[b->axis], b->s.bin, side, &b->grids, b->unit);
 }
 
 /* Task j's prims back from spare, where the top left them, before any
  * task writes nodes over spare. */
-static void copy_back_job(void *arg, size_t j)
+static void copy_back_job(void *arg, size_t j, int worker)
 {
     builder *b = (builder *)arg;
+    (void)worker;
     const task *t = &b->tasks[j];
     if (t->in_spare)
         memcpy(b->prims + t->first, b->spare + t->first, t->n * sizeof *b->prims);
 }
 
-static void task_job(void *arg, size_t j)
+static void task_job(void *arg, size_t j, int worker)
 {
     builder *b = (builder *)arg;
     task *t = &b->tasks[b->order[j]];
+    subtree st;
+    bins *B = NULL;
+    int valid = 0;
     t->nodes = b->scratch + t->slice;
     t->node_count = 0;
-    build_subtree(t, b->prims, t->first, t->n, &t->box, &t->cbox, t->depth, b->unit,
-                  t->runs ? b->runs + t->run0 : NULL, t->runs);
+    st.t = t;
+    st.prims = b->prims;
+    st.scratch = (prim *)(void *)(b->scratch +
+                                  (size_t)worker * (b->worker_prims + WORKER_BIN_NODES));
+    st.stack = (bins *)(void *)(st.scratch + b->worker_prims);
+    st.unit = b->unit;
+    if (t->depth <= RT_BVH_MAX_DEPTH / 2)
+        B = &st.stack[2 * t->depth];
+    if (B != NULL && t->runs > 0 && t->n > SMALL_PRIMS) {
+        size_t r;
+        bins_empty(B);
+        for (r = 0; r < t->runs; r++)   /* (in run order: the costs' sums) */
+            bins_merge(B, &b->runs[t->run0 + r].B);
+        valid = 1;
+    }
+    build_subtree(&st, t->first, t->n, &t->box, &t->cbox, t->depth, 0, B, valid);
 }
 
 static double traverse_cost(size_t n)
@@ -992,8 +1056,17 @@ static double traverse_cost(size_t n)
 
 static size_t chunks_of(size_t n) { return (n + CHUNK_PRIMS - 1) / CHUNK_PRIMS; }
 
+/* At most how many nodes the top of a tree over n prims has: its inner
+ * nodes have more than TASK_PRIMS prims each, those of one depth disjoint
+ * ones, and it is less than RT_BVH_MAX_DEPTH deep; one task more than inner
+ * nodes.  (The scratch array is allocated with room for them from the
+ * start: growing it after the top made realloc copy all of it.) */
+static size_t max_top(size_t n) { return 2 * RT_BVH_MAX_DEPTH * (n / TASK_PRIMS) + 1; }
+
 static size_t new_top(builder *b)
 {
+    if (b->top_count >= max_top(b->n))   /* (cannot happen: the slices' room) */
+        return (size_t)-1;
     if (b->top_count == b->top_capacity) {
         size_t cap = b->top_capacity ? 2 * b->top_capacity : 64;
         top_node *p = rt__realloc_array(b->top, cap, sizeof *p);
@@ -1035,17 +1108,6 @@ static size_t run_left(const run *r, const split *s)
     return n;
 }
 
-/* The child grid of side `left` from its centre box. */
-static void child_grid(builder *b, int left, const box3 *cbox)
-{
-    float scale[3];
-    int a = longest_axis(cbox);
-    bin_scales(cbox, scale);
-    b->child_axis[left] = a;
-    b->child_lo[left] = cbox->lo[a];
-    b->child_scale[left] = scale[a];
-}
-
 /* The top over [first .. first+n) of prims (in_spare: of spare), binned
  * in runs run0 .. run0+runs (none: not binned yet); returns 0 when out of
  * memory. */
@@ -1075,11 +1137,12 @@ static int build_top(builder *b, size_t first, size_t n, const box3 *box, const 
         t->box = *box;
         t->cbox = *cbox;
         t->depth = depth;
-        /* (2 first + its top index: no slice overlaps the next, and each
-         * starts at or after its place in the final array, which is the
-         * number of top nodes before it (at most id) plus the nodes of the
-         * tasks before it (at most 2 first): compacted in place in order) */
-        t->slice = 2 * first + id;
+        /* (2 first + its top index after the threads' scratch: no slice
+         * overlaps the next, and each starts after its place in the final
+         * array, which is the number of top nodes before it (at most id)
+         * plus the nodes of the tasks before it (at most 2 first):
+         * compacted in place in order) */
+        t->slice = b->workers + 2 * first + id;
         t->traverse = b->traverse;
         t->node_count = 0;
         t->in_spare = in_spare;
@@ -1145,8 +1208,8 @@ static int build_top(builder *b, size_t first, size_t n, const box3 *box, const 
         }
         lc = b->s.lcen;
         rc = b->s.rcen;
-        child_grid(b, 1, &lc);
-        child_grid(b, 0, &rc);
+        child_grid(&b->grids, 1, &lc);
+        child_grid(&b->grids, 0, &rc);
         run0 = new_runs(b, 2 * b->groups);
         if (run0 == (size_t)-1)
             return 0;
@@ -1233,7 +1296,13 @@ rt_status rt__bvh_build_prims(rt__bvh *bvh, rt__bvh_prim *prims, size_t n, int t
     b.traverse = traverse_cost(n);
     b.pool.threads = 1;
     b.prims = prims;
-    b.scratch = rt__bvh_alloc_large(2 * n, sizeof *b.scratch);
+    if (n > TASK_PRIMS)
+        pool_start(&b.pool, threads);
+    /* (the threads' task scratch first: growing the array for it after
+     * the top made realloc copy all of it) */
+    b.worker_prims = n < TASK_PRIMS ? n : TASK_PRIMS;
+    b.workers = (size_t)b.pool.threads * (b.worker_prims + WORKER_BIN_NODES);
+    b.scratch = rt__bvh_alloc_large(b.workers + 2 * n + max_top(n), sizeof *b.scratch);
     /* (a node of m prims has at most m / CHUNK_PRIMS + 1 groups) */
     b.chunks = rt__realloc_array(NULL, chunks_of(n) + 1, sizeof *b.chunks);
     if (b.scratch == NULL || b.chunks == NULL)
@@ -1241,8 +1310,6 @@ rt_status rt__bvh_build_prims(rt__bvh *bvh, rt__bvh_prim *prims, size_t n, int t
     /* (prim and node are both 32 bytes of floats and integers: the scratch
      * nodes hold the top's spare prims until the tasks run) */
     b.spare = (prim *)(void *)b.scratch;
-    if (n > TASK_PRIMS)
-        pool_start(&b.pool, threads);
     b.first = 0;
     b.count = n;
     pool_run(&b.pool, setup_job, &b, chunks_of(n));
@@ -1259,11 +1326,9 @@ rt_status rt__bvh_build_prims(rt__bvh *bvh, rt__bvh_prim *prims, size_t n, int t
     /* (before the scratch array moves or gets nodes) */
     pool_run(&b.pool, copy_back_job, &b, b.task_count);
     b.order = rt__realloc_array(NULL, b.task_count, sizeof *b.order);
-    /* (the slices reach 2n + top_count: see build_top) */
-    out = rt__realloc_array(b.scratch, 2 * n + b.top_count, sizeof *out);
-    if (out != NULL)
-        b.scratch = out;
-    if (b.order == NULL || out == NULL)
+    /* (the slices reach workers + 2n + top_count: see build_top) */
+    out = b.scratch;
+    if (b.order == NULL)
         goto fail;
     order_tasks(&b);
     pool_run_side(&b.pool, task_job, &b, b.task_count, side, side_arg);
