@@ -959,10 +959,10 @@ static size_t chunk_len(const builder *b, size_t c)
 static void setup_job(void *arg, size_t c, int worker)
 {
     builder *b = (builder *)arg;
-    (void)worker;
     chunk *ch = &b->chunks[c];
     size_t i, start = c * CHUNK_PRIMS, end = start + chunk_len(b, c);
     int unit = 1;
+    (void)worker;
     box_empty(&ch->box);
     box_empty(&ch->cbox);
     for (i = start; i < end; i++)
@@ -976,12 +976,14 @@ static void setup_job(void *arg, size_t c, int worker)
 static void bin_job(void *arg, size_t c, int worker)
 {
     builder *b = (builder *)arg;
-    (void)worker;
     run *r = &b->runs[b->run0 + c];
+    bins B;
+    (void)worker;
     r->first = b->first + c * CHUNK_PRIMS;
     r->n = chunk_len(b, c);
-    bins_empty(&r->B);
-    bins_add(&r->B, b->src + r->first, r->n, &b->cbox, b->scale, b->unit, b->axis);
+    bins_empty(&B);   /* (on the stack: see scatter_job) */
+    bins_add(&B, b->src + r->first, r->n, &b->cbox, b->scale, b->unit, b->axis);
+    r->B = B;
 }
 
 /* Group g of the node being split: its prims to their places in dst (the
@@ -995,18 +997,22 @@ static void scatter_job(void *arg, size_t g, int worker)
     builder *b = (builder *)arg;
     const chunk *ch = &b->chunks[g];
     run *lr = &b->runs[b->run0 + g], *rr = &b->runs[b->run0 + b->groups + g];
-    bins *side[2];
+    bins B[2], *side[2];
     (void)worker;
-    side[0] = &rr->B;
-    side[1] = &lr->B;
-    lr->first = ch->lpos;
-    lr->n = ch->left;
-    rr->first = ch->rpos;
-    rr->n = ch->n - ch->left;
+    /* (binned on this thread's stack, then copied: neighbouring runs are
+     * other threads' and share cache lines with these) */
+    side[0] = &B[0];
+    side[1] = &B[1];
     bins_empty(side[0]);
     bins_empty(side[1]);
     scatter(b->src + ch->first, ch->n, b->dst, ch->lpos, ch->rpos, b->axis, b->cbox.lo[b->axis],
             b->scale[b->axis], b->s.bin, side, &b->grids, b->unit);
+    lr->first = ch->lpos;
+    lr->n = ch->left;
+    lr->B = B[1];
+    rr->first = ch->rpos;
+    rr->n = ch->n - ch->left;
+    rr->B = B[0];
 }
 
 /* Task j's prims back from spare, where the top left them, before any
@@ -1014,8 +1020,8 @@ static void scatter_job(void *arg, size_t g, int worker)
 static void copy_back_job(void *arg, size_t j, int worker)
 {
     builder *b = (builder *)arg;
-    (void)worker;
     const task *t = &b->tasks[j];
+    (void)worker;
     if (t->in_spare)
         memcpy(b->prims + t->first, b->spare + t->first, t->n * sizeof *b->prims);
 }
