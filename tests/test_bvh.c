@@ -1,4 +1,6 @@
 /* The BVH: built at commit, it must give exactly the brute-force answers. */
+#include <float.h>
+#include <math.h>
 #include <stdlib.h>
 #include "test_util.h"
 #include "rt/rt.h"
@@ -202,6 +204,40 @@ static void bvh_threaded_build_survives_every_allocation_failure(void **state)
     free(boxes);
 }
 
+/* The prims' float boxes are the tightest outward roundings of the double
+ * boxes: lo the largest float at or below the side, hi the smallest at or
+ * above (infinite sides stay infinite), for sides of every magnitude and
+ * sign, zeros, values between the floats' subnormals and beyond FLT_MAX. */
+static void bvh_prims_are_rounded_outward_tightly(void **state)
+{
+    const double special[] = {0.0, -0.0, 1e-50, -1e-50, 1e-40, -1e-40, 1.0, -1.0, 0.1, -0.1,
+                              (double)FLT_MAX, -(double)FLT_MAX, 1e39, -1e39, 1e300, -1e300,
+                              INFINITY, -INFINITY};
+    const size_t ns = sizeof special / sizeof *special;
+    size_t i;
+    (void)state;
+    for (i = 0; i < ns + 200000; i++) {
+        double v = i < ns ? special[i] : ldexp(uniform(-1, 1), (int)uniform(-160, 140));
+        rt_box b;
+        rt__bvh_prim p;
+        float lo, hi;
+        b.lo = rt_vec3_make(v, v, v);
+        b.hi = b.lo;
+        rt__bvh_prim_set(&p, &b, 7, 1.0f);
+        lo = p.lo[i % 3];
+        hi = p.hi[i % 3];
+        assert_true(p.lo[0] == lo && p.lo[1] == lo && p.lo[2] == lo);
+        assert_true((double)lo <= v && (double)hi >= v);
+        if (isinf(v)) {
+            assert_true(lo == v && hi == v);
+        } else {
+            assert_true((double)nextafterf(lo, INFINITY) > v);
+            assert_true((double)nextafterf(hi, -INFINITY) < v);
+        }
+        assert_int_equal(p.id, 7);
+    }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -209,6 +245,7 @@ int main(void)
         cmocka_unit_test(bvh_tree_is_well_formed),
         cmocka_unit_test(bvh_is_the_same_for_any_thread_count),
         cmocka_unit_test(bvh_threaded_build_survives_every_allocation_failure),
+        cmocka_unit_test(bvh_prims_are_rounded_outward_tightly),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

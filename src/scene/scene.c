@@ -220,14 +220,19 @@ static int any_transparent(const rt_object *o)
 
 /* ---- one block per distinct material ------------------------------------ */
 
-/* Every coefficient's bits (−0 as +0: the same coefficient) times its own
- * odd constant, summed, then mixed: independent multiplies (commit hashes
- * the material of every object; the xor-shift chain this replaces was a
- * third of commit's pass over the objects at 10^6, perf 2026-12-14).  No
- * folding of each coefficient's high bits into its low ones: the final mix
- * spreads the sum's high bits, which every bit of every product reaches
- * (the fold and a branch on −0 were 2/3 of the hash's instructions, on
- * the caller's thread while the BVH builds at 10^6). */
+/* A coefficient's bits, with −0 as +0 (the same coefficient). */
+static uint64_t coeff_bits(double v)
+{
+    uint64_t b;
+    if (v == 0) v = 0;
+    memcpy(&b, &v, sizeof b);
+    return b;
+}
+
+/* Every coefficient's bits times its own odd constant, summed, then mixed:
+ * independent multiplies (commit hashes the material of every object; the
+ * xor-shift chain this replaces was a third of commit's pass over the
+ * objects at 10^6, perf 2026-12-14). */
 static uint64_t material_hash(const rt_material *m)
 {
     const double v[20] = {m->ambient.r, m->ambient.g, m->ambient.b,
@@ -240,10 +245,8 @@ static uint64_t material_hash(const rt_material *m)
     uint64_t h = m->fresnel != 0, k = 0x9e3779b97f4a7c15ULL;
     int i;
     for (i = 0; i < 20; i++) {
-        double c = v[i] + 0.0;         /* (−0 + 0 is +0) */
-        uint64_t b;
-        memcpy(&b, &c, sizeof b);
-        h += b * k;
+        uint64_t b = coeff_bits(v[i]);
+        h += (b ^ (b >> 32)) * k;
         k += 0x632be59bd9b4e01aULL;    /* (even: k stays odd) */
     }
     h ^= h >> 31;
