@@ -2,11 +2,13 @@
  *
  * Outline.  One pass converts the double boxes into 32-byte prims (float
  * boxes rounded outward, the caller's index, the item's cost) and finds the
- * root's box and centroid box.  A node is then split with two passes over
- * its prims: binning (16 bins on the axis of the centres' longest extent,
- * the bins holding item boxes and centre boxes, so that the children's
- * boxes and centre boxes are unions of bins and need no pass of their own)
- * and the partition.
+ * root's box and centroid box, and a binning pass bins the root (16 bins on
+ * the axis of the centres' longest extent, the bins holding item boxes and
+ * centre boxes, so that the children's boxes and centre boxes are unions of
+ * bins and need no pass of their own).  A node is then split with one pass
+ * over its prims (scatter): each goes to its child's place in another
+ * buffer and into that child's bins.  Nodes of at most SMALL_PRIMS prims
+ * are split by an exact sweep instead.
  *
  * Threads.  Nodes of more than TASK_PRIMS prims (the "top") are split in
  * jobs of about CHUNK_PRIMS prims: one pass a node, which moves each prim
@@ -18,8 +20,10 @@
  * by one thread into its own slice of a scratch node array; the slices are
  * compacted in place, depth first, at the end.  Chunk and task boundaries only
  * depend on the input, never on the number of threads: the tree is the same
- * for any thread count (and without threads).  Worker threads never
- * allocate: every buffer is made by the calling thread beforehand. */
+ * for any thread count (and without threads).  A task partitions into its
+ * thread's scratch and back, the items ending in their leaves' places.
+ * Worker threads never allocate: every buffer is made by the calling thread
+ * beforehand. */
 #if defined(__linux__)
 #  define _DEFAULT_SOURCE 1   /* madvise and MADV_HUGEPAGE */
 #endif
