@@ -2,21 +2,28 @@
  *
  * Outline.  One pass converts the double boxes into 32-byte prims (float
  * boxes rounded outward, the caller's index, the item's cost) and finds the
- * root's box and centroid box.  A node is then split with two passes over
- * its prims: binning (16 bins on the axis of the centres' longest extent,
- * the bins holding item boxes and centre boxes, so that the children's
- * boxes and centre boxes are unions of bins and need no pass of their own)
- * and the partition.
+ * root's box and centroid box, and a binning pass bins the root (16 bins on
+ * the axis of the centres' longest extent, the bins holding item boxes and
+ * centre boxes, so that the children's boxes and centre boxes are unions of
+ * bins and need no pass of their own).  A node is then split with one pass
+ * over its prims (scatter): each goes to its child's place in another
+ * buffer and into that child's bins.  Nodes of at most SMALL_PRIMS prims
+ * are split by an exact sweep instead.
  *
- * Threads.  Nodes of more than TASK_PRIMS prims (the "top") are split chunk
- * by chunk: every CHUNK_PRIMS prims are binned and partitioned on their own
- * and the chunks are merged in chunk order, so the result does not depend on
- * which thread did which chunk.  Below the top every subtree is a task built
+ * Threads.  Nodes of more than TASK_PRIMS prims (the "top") are split in
+ * jobs of about CHUNK_PRIMS prims: one pass a node, which moves each prim
+ * to its child's place in the other buffer and bins it for that child (the
+ * children's split axes and grids are known from the bins before the pass),
+ * so that below the root no top node needs a binning pass; the jobs' bins
+ * are merged in job order, so the result does not depend on which thread
+ * did which job.  Below the top every subtree is a task built
  * by one thread into its own slice of a scratch node array; the slices are
  * compacted in place, depth first, at the end.  Chunk and task boundaries only
  * depend on the input, never on the number of threads: the tree is the same
- * for any thread count (and without threads).  Worker threads never
- * allocate: every buffer is made by the calling thread beforehand. */
+ * for any thread count (and without threads).  A task partitions into its
+ * thread's scratch and back, the items ending in their leaves' places.
+ * Worker threads never allocate: every buffer is made by the calling thread
+ * beforehand. */
 #if defined(__linux__)
 #  define _DEFAULT_SOURCE 1   /* madvise and MADV_HUGEPAGE */
 #endif
@@ -170,31 +177,45 @@ static double box_area(const box3 *b)
 /* The float next below f (f neither -inf nor NaN): nextafterf(f, -inf),
  * without the library call (prim_set rounds six sides of every item at
  * commit: the calls were a sixth of commit's pass over 10^6 objects, perf
- * 2026-12-14). */
-static float float_below(float f)
+ * 2026-12-14), on the float's bits. */
+static uint32_t float_bits(float f)
 {
     uint32_t u;
     memcpy(&u, &f, sizeof u);
-    if (f == 0)
-        u = 0x80000001u;       /* either zero: -FLT_TRUE_MIN */
-    else if (f > 0)
-        u--;                   /* (+inf: FLT_MAX) */
-    else
-        u++;
+    return u;
+}
+
+static float bits_float(uint32_t u)
+{
+    float f;
     memcpy(&f, &u, sizeof f);
     return f;
+}
+
+/* The bits of the float next below the one of bits u, when `below`, else
+ * u.  Without branches: whether the conversion rounded up is a coin toss
+ * to the branch predictor (six of them an object in the bounds pass). */
+static uint32_t bits_below_if(uint32_t u, int below)
+{
+    const uint32_t zero = (uint32_t)0 - (uint32_t)((u << 1) == 0);   /* either zero */
+    const uint32_t take = (uint32_t)0 - (uint32_t)below;
+    /* magnitude one down when positive (+inf: FLT_MAX), one up when
+     * negative; either zero: -FLT_TRUE_MIN */
+    uint32_t d = u + ((u >> 31) << 1) - 1;
+    d = (d & ~zero) | (0x80000001u & zero);
+    return (d & take) | (u & ~take);
 }
 
 static float round_down(double v)
 {
     float f = (float)v;
-    return (double)f > v ? float_below(f) : f;
+    return bits_float(bits_below_if(float_bits(f), (double)f > v));
 }
 
 static float round_up(double v)
 {
-    float f = (float)v;
-    return (double)f < v ? -float_below(-f) : f;
+    float f = (float)v;   /* (the negation of the float below -f) */
+    return bits_float(bits_below_if(float_bits(-f), (double)f < v) ^ 0x80000000u);
 }
 
 /* The one definition of an item's centre (binning and partition must agree
@@ -209,10 +230,12 @@ static void centroid(const prim *p, float c[3])
 static int bin_of(float c, float lo, float scale)
 {
     float f = (c - lo) * scale;
-    /* clamp before converting: a NaN or huge f has no int value (float
-     * selects: no branch) */
+    /* clamp before converting: a NaN or huge f has no int value.  (gcc
+     * makes branches of these selects; each is taken the same way but for
+     * degenerate boxes, since the scale puts every centre of the node below
+     * BINS: clamping at BINS - 1 instead mispredicted in the last bin.) */
     f = f >= 0 ? f : 0;
-    f = f < BINS - 1 ? f : BINS - 1;
+    f = f < BINS ? f : BINS - 1;
     return (int)f;
 }
 
@@ -385,11 +408,12 @@ static void choose_split(const bins *B, int a, const box3 *box, size_t n, int de
  *     the noise (see docs/performance.md). */
 
 /* The choice of choose_split for n <= SMALL_PRIMS items, on the axis of
- * their centres' longest extent as there: p is left in that axis' order
- * and the left child's count is returned (s->bin is BINS for the count
- * split, else 0). */
-static size_t small_split(prim *p, size_t n, const box3 *box, int depth, double traverse,
-                          split *s)
+ * their centres' longest extent as there: for a binned split, p is copied
+ * in that axis' order to dst (which is p or does not overlap it); the left
+ * child's count is returned (s->bin is BINS for the count split, which
+ * moves nothing, else 0). */
+static size_t small_split(prim *p, prim *dst, size_t n, const box3 *box, int depth,
+                          double traverse, split *s)
 {
     float cen[SMALL_PRIMS][3], key[SMALL_PRIMS];
     unsigned char o[SMALL_PRIMS];
@@ -436,117 +460,100 @@ static size_t small_split(prim *p, size_t n, const box3 *box, int depth, double 
     rc = 0;
     for (j = n - 1; j > 0; j--) {
         double cost;
+        size_t better;
         bin_grow(&acc, row[o[j]].lo, row[o[j]].hi);
         rc += p[o[j]].cost;
         cost = traverse + (left_area[j - 1] * pre[j - 1] + bin_area(&acc) * rc) / area;
-        if (cost < best) {
-            best = cost;
-            best_j = j;
-            s->axis = a;
-            box_empty(&s->rbox);
-            box_grow_bin(&s->rbox, &acc);
-        }
+        /* (selects: which split wins is a coin toss to the predictor) */
+        better = (size_t)0 - (size_t)(cost < best);
+        best_j = (j & better) | (best_j & ~better);
+        best = cost < best ? cost : best;
     }
     if (n <= RT_BVH_MAX_LEAF && !(best < leaf_cost)) {
         s->axis = -1;
         return 0;
     }
-    if (s->axis < 0) {         /* no finite cost (infinite boxes) */
+    if (best_j == 0) {         /* no finite cost (infinite boxes) */
         s->axis = 0;
         s->bin = BINS;
         return n / 2;
     }
-    {
+    s->axis = a;
+    box_empty(&s->lbox);
+    box_empty(&s->rbox);
+    for (i = 0; i < best_j; i++)
+        box_grow(&s->lbox, p[o[i]].lo, p[o[i]].hi);
+    for (; i < n; i++)
+        box_grow(&s->rbox, p[o[i]].lo, p[o[i]].hi);
+    if (dst != p) {
+        for (i = 0; i < n; i++)
+            dst[i] = p[o[i]];
+    } else {
         prim tmp[SMALL_PRIMS];
-        box_empty(&s->lbox);
-        for (i = 0; i < n; i++) {
+        for (i = 0; i < n; i++)
             tmp[i] = p[o[i]];
-            if (i < best_j)
-                box_grow(&s->lbox, tmp[i].lo, tmp[i].hi);
-        }
         memcpy(p, tmp, n * sizeof *p);
     }
     return best_j;
 }
 
-/* Item p goes left of split s (on the axis' bin grid lo, sc). */
-static int goes_left(const prim *p, int a, float lo, float sc, int bin)
+/* The grid a node's children are binned on: axis[side], lo[side],
+ * scale[side] for the right (side 0) and the left child (side 1). */
+typedef struct child_grids {
+    int axis[2];
+    float lo[2], scale[2];
+} child_grids;
+
+static void child_grid(child_grids *g, int left, const box3 *cbox)
 {
-    return bin_of(0.5f * p->lo[a] + 0.5f * p->hi[a], lo, sc) < bin;
+    float scale[3];
+    int a = longest_axis(cbox);
+    bin_scales(cbox, scale);
+    g->axis[left] = a;
+    g->lo[left] = cbox->lo[a];
+    g->scale[left] = scale[a];
 }
 
-/* Partitions p[0..n) in place, the items whose centre falls in a bin below
- * s->bin first (Hoare's two-sided scan); returns their count.  (The
- * children's centre boxes come from the bins.) */
-static size_t partition_scan(prim *p, size_t n, const split *s, const box3 *cbox,
-                             const float scale[3])
+/* The partition of a node's n items p, on its split `bin` of axis a (grid
+ * lo, sc), into another buffer, the left ones to dst[l...] and the right
+ * ones to dst[r...], in order, each binned on the way for the child it
+ * goes to (side[1]: the left child's bins, side[0] the right's, both
+ * emptied by the caller; their grids g).  One pass instead of a partition
+ * and a binning pass for each child.  The destination and the bins are
+ * selected by masks and indices, never branched to: the side is a coin
+ * toss to the branch predictor (gcc turns `left ? l : r` into a branch). */
+static void scatter(const prim *restrict p, size_t n, prim *restrict dst, size_t l, size_t r,
+                    int a, float lo, float sc, int bin, bins *const side[2],
+                    const child_grids *g, int unit)
 {
-    const int a = s->axis, bin = s->bin;
-    const float lo = cbox->lo[a], sc = scale[a];
-    size_t i = 0, j = n;
-    for (;;) {
-        while (i < j && goes_left(&p[i], a, lo, sc, bin))
-            i++;
-        if (i == j)
-            break;
-        while (--j > i && !goes_left(&p[j], a, lo, sc, bin))
-            ;
-        if (j == i)
-            break;
-        {
-            prim t = p[i];
-            p[i] = p[j];
-            p[j] = t;
-        }
-        i++;
+    /* (the grids in locals: the stores into the bins could alias them) */
+    const int ax[2] = {g->axis[0], g->axis[1]};
+    const float clo[2] = {g->lo[0], g->lo[1]}, csc[2] = {g->scale[0], g->scale[1]};
+    size_t i;
+    for (i = 0; i < n; i++) {
+        float plo[4], phi[4], c[4];
+        int x, k, left;
+        bins *B;
+        size_t at, m;
+        memcpy(plo, (const char *)&p[i], sizeof plo);
+        memcpy(phi, (const char *)&p[i] + 2 * sizeof(float), sizeof phi);
+        RT_LANE_LOOP
+        for (x = 0; x < 4; x++)   /* (bins_add's centre, bit for bit) */
+            c[x] = 0.5f * plo[x] + 0.5f * phi[(x + 1) & 3];
+        left = bin_of(c[a], lo, sc) < bin;
+        m = (size_t)0 - (size_t)left;
+        at = r + ((l - r) & m);
+        l += (size_t)left;
+        r += (size_t)left ^ 1;
+        dst[at] = p[i];
+        B = side[left];
+        k = bin_of(c[ax[left]], clo[left], csc[left]);
+        B->n[k]++;
+        if (!unit)
+            B->cost[k] += p[i].cost;
+        bin_grow(&B->box[k], plo, phi);
+        bin_grow(&B->cen[k], c, c);
     }
-    return i;
-}
-
-/* The partition of partition_scan, block-wise: a block of PART_BLOCK items
- * at either end is classified without branches (the side of an item is a
- * coin toss to the branch predictor), noting the misplaced ones, which are
- * then swapped pairwise (Edelkamp and Weiß, "BlockQuicksort", 2016).  What
- * is left in the middle, fewer than two blocks and the unfinished block, is
- * scanned again. */
-#define PART_BLOCK 64        /* block offsets fit an unsigned char */
-static size_t partition(prim *p, size_t n, const split *s, const box3 *cbox, const float scale[3])
-{
-    const int a = s->axis, bin = s->bin;
-    const float lo = cbox->lo[a], sc = scale[a];
-    unsigned char offl[PART_BLOCK], offr[PART_BLOCK];
-    size_t l = 0, r = n, nl = 0, nr = 0, sl = 0, sr = 0, k, m;
-    while (r - l >= 2 * PART_BLOCK) {
-        if (nl == 0) {
-            sl = 0;
-            for (k = 0; k < PART_BLOCK; k++) {
-                offl[nl] = (unsigned char)k;
-                nl += (size_t)!goes_left(&p[l + k], a, lo, sc, bin);
-            }
-        }
-        if (nr == 0) {
-            sr = 0;
-            for (k = 0; k < PART_BLOCK; k++) {
-                offr[nr] = (unsigned char)k;
-                nr += (size_t)goes_left(&p[r - 1 - k], a, lo, sc, bin);
-            }
-        }
-        m = nl < nr ? nl : nr;
-        for (k = 0; k < m; k++) {
-            prim *x = &p[l + offl[sl + k]], *y = &p[r - 1 - offr[sr + k]], t = *x;
-            *x = *y;
-            *y = t;
-        }
-        nl -= m;
-        nr -= m;
-        sl += m;
-        sr += m;
-        if (nl == 0)
-            l += PART_BLOCK;
-        if (nr == 0)
-            r -= PART_BLOCK;
-    }
-    return l + partition_scan(p + l, r - l, s, cbox, scale);
 }
 
 /* Box and centroid box of p[0..n), grown into b and cb. */
@@ -563,8 +570,18 @@ static void bounds_of(const prim *p, size_t n, box3 *b, box3 *cb)
 
 /* ---- subtrees: one thread each ------------------------------------------- */
 
+/* A run of a node's prims, [first, first + n) of the buffer they are in,
+ * binned on the node's split axis and bin grid: the top bins a node's
+ * children while it partitions it (one run per child and job), so that no
+ * node below the root needs a binning pass of its own. */
+typedef struct run {
+    size_t first, n;
+    bins B;
+} run;
+
 typedef struct task {
     size_t first, n;         /* prims[first .. first+n)                       */
+    size_t run0, runs;       /* its root's runs in the builder's array         */
     box3 box, cbox;
     int depth;
     double traverse;         /* the SAH cost of a node visit                  */
@@ -583,36 +600,73 @@ static void set_box(rt__bvh_node *node, const box3 *b)
     }
 }
 
-static void build_subtree(task *t, prim *prims, size_t first, size_t n, const box3 *box,
-                          const box3 *cbox, int depth, int unit_costs)
+/* A subtree task's build on one thread: its nodes, and the thread's
+ * scratch (items, where a node's children are partitioned to, and bins). */
+typedef struct subtree {
+    task *t;
+    prim *prims;             /* the items' final places: the task's at t->first */
+    prim *scratch;           /* TASK_PRIMS: the task's item i at scratch[i - first] */
+    bins *stack;             /* SUBTREE_BINS: the bins of the nodes being built,
+                                two a depth                                  */
+    int unit;
+} subtree;
+
+/* Nodes are binned (above SMALL_PRIMS items) down to depth
+ * RT_BVH_MAX_DEPTH / 2, below which choose_split always takes the count
+ * split (so they need no bins): two bins a depth down to there. */
+#define SUBTREE_BINS (2 * (RT_BVH_MAX_DEPTH / 2 + 1))
+
+/* The subtree over items [first, first+n), which are in the scratch when
+ * in_scratch, else in place; B: the node's bins (its parent's pass filled
+ * them: valid) or where to bin it (not valid). */
+static void build_subtree(subtree *st, size_t first, size_t n, const box3 *box, const box3 *cbox,
+                          int depth, int in_scratch, bins *B, int valid)
 {
+    task *t = st->t;
     size_t id = t->node_count++, mid;
     rt__bvh_node *node = &t->nodes[id];
-    prim *p = prims + first;
+    prim *fin = st->prims + first, *other = st->scratch + (first - t->first);
+    prim *p = in_scratch ? other : fin;
     box3 lb, rb, lc, rc;
     split s;
     float scale[3];
+    bins *cb[2] = {NULL, NULL};   /* the children's bins (right, left) */
+    int moved = 0;                /* the children are in the other buffer */
     set_box(node, box);
     node->axis = 0;
     box_empty(&lc);
     box_empty(&rc);
     if (n <= SMALL_PRIMS) {
-        /* (the children's centre boxes are not needed: they are small) */
-        mid = small_split(p, n, box, depth, t->traverse, &s);
+        /* (the children's centre boxes are not needed: they are small; a
+         * binned split leaves the items in place) */
+        mid = small_split(p, fin, n, box, depth, t->traverse, &s);
+        if (s.axis >= 0 && s.bin != BINS)
+            in_scratch = 0;
+    } else if (depth >= RT_BVH_MAX_DEPTH / 2) {
+        s.axis = 0;            /* (choose_split's verdict for any bins) */
+        s.bin = BINS;
+        mid = 0;
     } else {
-        bins B;
         const int a = longest_axis(cbox);
-        bins_empty(&B);
         bin_scales(cbox, scale);
-        bins_add(&B, p, n, cbox, scale, unit_costs, a);
-        bins_costs(&B, unit_costs);
-        choose_split(&B, a, box, n, depth, t->traverse, &s);
+        if (!valid) {
+            bins_empty(B);
+            bins_add(B, p, n, cbox, scale, st->unit, a);
+        }
+        bins_costs(B, st->unit);
+        choose_split(B, a, box, n, depth, t->traverse, &s);
         mid = 0;
     }
     if (s.axis < 0) {
+        if (in_scratch)        /* (leaves index the final places) */
+            memcpy(fin, p, n * sizeof *p);
         node->index = (uint32_t)first;
         node->count = (uint16_t)n;
         return;
+    }
+    if (depth + 1 <= RT_BVH_MAX_DEPTH / 2) {
+        cb[1] = &st->stack[2 * (depth + 1)];
+        cb[0] = cb[1] + 1;
     }
     if (s.bin == BINS) {
         mid = n / 2;
@@ -622,23 +676,38 @@ static void build_subtree(task *t, prim *prims, size_t first, size_t n, const bo
         bounds_of(p + mid, n - mid, &rb, &rc);
     } else {
         if (n > SMALL_PRIMS) {
-            mid = partition(p, n, &s, cbox, scale);
+            const int a = s.axis;
+            child_grids g;
+            size_t k;
+            mid = 0;
+            for (k = 0; k < (size_t)s.bin; k++)
+                mid += B->n[k];
             lc = s.lcen;
             rc = s.rcen;
+            child_grid(&g, 1, &lc);
+            child_grid(&g, 0, &rc);
+            bins_empty(cb[0]);   /* (depth < RT_BVH_MAX_DEPTH / 2 here) */
+            bins_empty(cb[1]);
+            scatter(p, n, in_scratch ? fin : other, 0, mid, a, cbox->lo[a], scale[a], s.bin, cb,
+                    &g, st->unit);
+            in_scratch = !in_scratch;
+            moved = 1;
         }
         lb = s.lbox;
         rb = s.rbox;
     }
     node->count = 0;
     node->axis = (uint16_t)s.axis;
-    build_subtree(t, prims, first, mid, &lb, &lc, depth + 1, unit_costs);
+    build_subtree(st, first, mid, &lb, &lc, depth + 1, in_scratch, cb[1], moved);
     t->nodes[id].index = (uint32_t)t->node_count;
-    build_subtree(t, prims, first + mid, n - mid, &rb, &rc, depth + 1, unit_costs);
+    build_subtree(st, first + mid, n - mid, &rb, &rc, depth + 1, in_scratch, cb[0], moved);
 }
 
 /* ---- a pool of workers that run numbered jobs ------------------------------ */
 
-typedef void (*job_fn)(void *arg, size_t job);
+/* (worker: which of the pool's threads runs the job, 0 the caller's, for
+ * per-thread scratch) */
+typedef void (*job_fn)(void *arg, size_t job, int worker);
 
 typedef struct pool {
     int threads;             /* workers started + the caller                  */
@@ -651,19 +720,20 @@ typedef struct pool {
     void *arg;
     size_t jobs, next, finished;
     pthread_t ids[MAX_THREADS];
+    struct pool_worker { struct pool *P; int index; } slot[MAX_THREADS];
 #endif
 } pool;
 
 #ifdef RT_HAVE_THREADS
 /* Takes jobs until none is left; called and returns with the lock held. */
-static void take_jobs(pool *P)
+static void take_jobs(pool *P, int index)
 {
     while (P->next < P->jobs) {
         size_t j = P->next++;
         job_fn fn = P->fn;
         void *arg = P->arg;
         pthread_mutex_unlock(&P->lock);
-        fn(arg, j);
+        fn(arg, j, index);
         pthread_mutex_lock(&P->lock);
         if (++P->finished == P->jobs)
             pthread_cond_signal(&P->done);
@@ -672,7 +742,8 @@ static void take_jobs(pool *P)
 
 static void *worker(void *arg)
 {
-    pool *P = (pool *)arg;
+    const struct pool_worker *w = (const struct pool_worker *)arg;
+    pool *P = w->P;
     unsigned seen = 0;
     pthread_mutex_lock(&P->lock);
     for (;;) {
@@ -681,7 +752,7 @@ static void *worker(void *arg)
         if (P->quit)
             break;
         seen = P->generation;
-        take_jobs(P);
+        take_jobs(P, w->index);
     }
     pthread_mutex_unlock(&P->lock);
     return NULL;
@@ -716,9 +787,14 @@ static void pool_start(pool *P, int threads)
         pthread_mutex_destroy(&P->lock);
         return;
     }
-    while (P->threads < threads &&
-           pthread_create(&P->ids[P->threads - 1], NULL, worker, P) == 0)
+    for (;;) {
+        struct pool_worker *w = &P->slot[P->threads - 1];
+        w->P = P;
+        w->index = P->threads;
+        if (P->threads >= threads || pthread_create(&P->ids[P->threads - 1], NULL, worker, w) != 0)
+            break;
         P->threads++;
+    }
     if (P->threads == 1) {
         pthread_cond_destroy(&P->done);
         pthread_cond_destroy(&P->go);
@@ -750,7 +826,7 @@ static void pool_run_side(pool *P, job_fn fn, void *arg, size_t jobs, void (*sid
             side(side_arg);
             pthread_mutex_lock(&P->lock);
         }
-        take_jobs(P);
+        take_jobs(P, 0);
         while (P->finished < P->jobs)
             pthread_cond_wait(&P->done, &P->lock);
         pthread_mutex_unlock(&P->lock);
@@ -762,7 +838,7 @@ static void pool_run_side(pool *P, job_fn fn, void *arg, size_t jobs, void (*sid
     if (side != NULL)
         side(side_arg);
     for (j = 0; j < jobs; j++)
-        fn(arg, j);
+        fn(arg, j, 0);
 }
 
 static void pool_run(pool *P, job_fn fn, void *arg, size_t jobs)
@@ -791,15 +867,37 @@ static void pool_stop(pool *P)
     P->threads = 1;
 }
 
+typedef struct parallel_call {
+    void (*fn)(void *arg, size_t job);
+    void *arg;
+} parallel_call;
+
+static void parallel_job(void *arg, size_t job, int worker)
+{
+    const parallel_call *c = (const parallel_call *)arg;
+    (void)worker;
+    c->fn(c->arg, job);
+}
+
 void rt__bvh_parallel(int threads, void (*fn)(void *arg, size_t job), void *arg, size_t jobs)
 {
     pool P;
+    parallel_call c;
+    c.fn = fn;
+    c.arg = arg;
     P.threads = 1;
     if (jobs > 1)
         pool_start(&P, threads);
-    pool_run(&P, fn, arg, jobs);
+    pool_run(&P, parallel_job, &c, jobs);
     pool_stop(&P);
 }
+
+/* The bins of build_subtree in a thread's scratch, in nodes of the
+ * scratch array (after the thread's prims: as many as the largest task,
+ * min(n, TASK_PRIMS); prims and nodes are both 32 bytes). */
+#define WORKER_BIN_NODES \
+    ((SUBTREE_BINS * sizeof(bins) + sizeof(rt__bvh_node) - 1) / sizeof(rt__bvh_node))
+typedef char prim_node_size_check[sizeof(prim) == sizeof(rt__bvh_node) ? 1 : -1];
 
 /* ---- the whole build --------------------------------------------------------- */
 
@@ -810,11 +908,16 @@ typedef struct top_node {
     size_t task, at;         /* the task; the index in the final array         */
 } top_node;
 
+/* One job of the top: at the start, the bounds of a chunk of CHUNK_PRIMS
+ * prims; then, a binning pass's chunk, or a group of consecutive runs of
+ * the node being split (at least CHUNK_PRIMS prims but in the last group),
+ * partitioned into the other buffer and binned for the children. */
 typedef struct chunk {
-    bins B;
     box3 box, cbox;          /* setup: bounds                                   */
-    size_t left;             /* items that went left                           */
     int unit;                /* setup: all its costs are 1                     */
+    size_t first, n;         /* the group's prims (in src)                      */
+    size_t left;             /* how many go left                               */
+    size_t lpos, rpos;       /* where its left and right ones go (in dst)      */
 } chunk;
 
 typedef struct builder {
@@ -830,15 +933,25 @@ typedef struct builder {
     size_t task_count, task_capacity;
     size_t *order;           /* tasks, biggest first                            */
     chunk *chunks;
+    run *runs;               /* every top node's and task root's runs          */
+    size_t run_count, run_capacity;
     pool pool;
-    /* the top node being split (read by the chunk jobs): its prims are in
-     * src and go to dst, the other buffer */
+    /* the top node being split (read by the jobs): its prims are in src
+     * and go to dst, the other buffer */
     prim *src, *dst;
-    size_t first, count, left_total;
+    size_t first, count;
+    size_t run0;             /* binning pass: its runs; split: the children's
+                                (left ones, then right ones, one per group)  */
+    size_t groups;
+    size_t worker_prims;     /* prims in each thread's task scratch, which is
+                                at the start of scratch (before the slices) */
+    size_t workers;          /* the slices' start: the threads' scratch size */
     int axis;                /* the axis binned                                */
     box3 cbox;
     float scale[3];
     split s;
+    bins B;                  /* its runs merged                                */
+    child_grids grids;       /* the children's */
 } builder;
 
 static size_t chunk_len(const builder *b, size_t c)
@@ -847,12 +960,13 @@ static size_t chunk_len(const builder *b, size_t c)
     return b->count - start < CHUNK_PRIMS ? b->count - start : CHUNK_PRIMS;
 }
 
-static void setup_job(void *arg, size_t c)
+static void setup_job(void *arg, size_t c, int worker)
 {
     builder *b = (builder *)arg;
     chunk *ch = &b->chunks[c];
     size_t i, start = c * CHUNK_PRIMS, end = start + chunk_len(b, c);
     int unit = 1;
+    (void)worker;
     box_empty(&ch->box);
     box_empty(&ch->cbox);
     for (i = start; i < end; i++)
@@ -861,59 +975,86 @@ static void setup_job(void *arg, size_t c)
     bounds_of(b->prims + start, end - start, &ch->box, &ch->cbox);
 }
 
-static void bin_job(void *arg, size_t c)
+/* The binning pass of a node the top has no runs for (the root, and the
+ * children of a count split): chunk c becomes run run0 + c. */
+static void bin_job(void *arg, size_t c, int worker)
 {
     builder *b = (builder *)arg;
-    chunk *ch = &b->chunks[c];
-    const prim *p = b->src + b->first + c * CHUNK_PRIMS;
-    bins_empty(&ch->B);
-    bins_add(&ch->B, p, chunk_len(b, c), &b->cbox, b->scale, b->unit, b->axis);
+    run *r = &b->runs[b->run0 + c];
+    bins B;
+    (void)worker;
+    r->first = b->first + c * CHUNK_PRIMS;
+    r->n = chunk_len(b, c);
+    bins_empty(&B);   /* (on the stack: see scatter_job) */
+    bins_add(&B, b->src + r->first, r->n, &b->cbox, b->scale, b->unit, b->axis);
+    r->B = B;
 }
 
-static void partition_job(void *arg, size_t c)
+/* Group g of the node being split: its prims to their places in dst (the
+ * groups' left parts in group order, then their right parts: the children
+ * are split from there, the buffers swapping roles at each level of the
+ * top), in order, each binned for the child it goes to on the way.  The
+ * destination and the child's bins are selected, not branched to: the
+ * side is a coin toss to the branch predictor. */
+static void scatter_job(void *arg, size_t g, int worker)
 {
     builder *b = (builder *)arg;
-    chunk *ch = &b->chunks[c];
-    ch->left = partition(b->src + b->first + c * CHUNK_PRIMS, chunk_len(b, c), &b->s, &b->cbox,
-                         b->scale);
-}
-
-/* Chunk c's left part and right part to their places in dst: all the
- * chunks' left parts in chunk order, then all their right parts (the
- * children are split from there: the buffers swap roles at each level of
- * the top instead of copying back). */
-static void gather_job(void *arg, size_t c)
-{
-    builder *b = (builder *)arg;
-    const chunk *ch = &b->chunks[c];
-    const prim *src = b->src + b->first + c * CHUNK_PRIMS;
-    prim *dst = b->dst + b->first;
-    size_t len = chunk_len(b, c), lpos = 0, rpos = b->left_total, k;
-    for (k = 0; k < c; k++) {
-        lpos += b->chunks[k].left;
-        rpos += chunk_len(b, k) - b->chunks[k].left;
-    }
-    memcpy(dst + lpos, src, ch->left * sizeof *src);
-    memcpy(dst + rpos, src + ch->left, (len - ch->left) * sizeof *src);
+    const chunk *ch = &b->chunks[g];
+    run *lr = &b->runs[b->run0 + g], *rr = &b->runs[b->run0 + b->groups + g];
+    bins B[2], *side[2];
+    (void)worker;
+    /* (binned on this thread's stack, then copied: neighbouring runs are
+     * other threads' and share cache lines with these) */
+    side[0] = &B[0];
+    side[1] = &B[1];
+    bins_empty(side[0]);
+    bins_empty(side[1]);
+    scatter(b->src + ch->first, ch->n, b->dst, ch->lpos, ch->rpos, b->axis, b->cbox.lo[b->axis],
+            b->scale[b->axis], b->s.bin, side, &b->grids, b->unit);
+    lr->first = ch->lpos;
+    lr->n = ch->left;
+    lr->B = B[1];
+    rr->first = ch->rpos;
+    rr->n = ch->n - ch->left;
+    rr->B = B[0];
 }
 
 /* Task j's prims back from spare, where the top left them, before any
  * task writes nodes over spare. */
-static void copy_back_job(void *arg, size_t j)
+static void copy_back_job(void *arg, size_t j, int worker)
 {
     builder *b = (builder *)arg;
     const task *t = &b->tasks[j];
+    (void)worker;
     if (t->in_spare)
         memcpy(b->prims + t->first, b->spare + t->first, t->n * sizeof *b->prims);
 }
 
-static void task_job(void *arg, size_t j)
+static void task_job(void *arg, size_t j, int worker)
 {
     builder *b = (builder *)arg;
     task *t = &b->tasks[b->order[j]];
+    subtree st;
+    bins *B = NULL;
+    int valid = 0;
     t->nodes = b->scratch + t->slice;
     t->node_count = 0;
-    build_subtree(t, b->prims, t->first, t->n, &t->box, &t->cbox, t->depth, b->unit);
+    st.t = t;
+    st.prims = b->prims;
+    st.scratch = (prim *)(void *)(b->scratch +
+                                  (size_t)worker * (b->worker_prims + WORKER_BIN_NODES));
+    st.stack = (bins *)(void *)(st.scratch + b->worker_prims);
+    st.unit = b->unit;
+    if (t->depth <= RT_BVH_MAX_DEPTH / 2)
+        B = &st.stack[2 * t->depth];
+    if (B != NULL && t->runs > 0 && t->n > SMALL_PRIMS) {
+        size_t r;
+        bins_empty(B);
+        for (r = 0; r < t->runs; r++)   /* (in run order: the costs' sums) */
+            bins_merge(B, &b->runs[t->run0 + r].B);
+        valid = 1;
+    }
+    build_subtree(&st, t->first, t->n, &t->box, &t->cbox, t->depth, 0, B, valid);
 }
 
 static double traverse_cost(size_t n)
@@ -925,8 +1066,17 @@ static double traverse_cost(size_t n)
 
 static size_t chunks_of(size_t n) { return (n + CHUNK_PRIMS - 1) / CHUNK_PRIMS; }
 
+/* At most how many nodes the top of a tree over n prims has: its inner
+ * nodes have more than TASK_PRIMS prims each, those of one depth disjoint
+ * ones, and it is less than RT_BVH_MAX_DEPTH deep; one task more than inner
+ * nodes.  (The scratch array is allocated with room for them from the
+ * start: growing it after the top made realloc copy all of it.) */
+static size_t max_top(size_t n) { return 2 * RT_BVH_MAX_DEPTH * (n / TASK_PRIMS) + 1; }
+
 static size_t new_top(builder *b)
 {
+    if (b->top_count >= max_top(b->n))   /* (cannot happen: the slices' room) */
+        return (size_t)-1;
     if (b->top_count == b->top_capacity) {
         size_t cap = b->top_capacity ? 2 * b->top_capacity : 64;
         top_node *p = rt__realloc_array(b->top, cap, sizeof *p);
@@ -940,13 +1090,42 @@ static size_t new_top(builder *b)
     return b->top_count++;
 }
 
-/* The top over [first .. first+n) of prims (in_spare: of spare); returns 0
- * when out of memory. */
+/* The index of `count` new runs (SIZE_MAX when out of memory). */
+static size_t new_runs(builder *b, size_t count)
+{
+    if (b->run_capacity - b->run_count < count) {
+        size_t cap = b->run_capacity ? 2 * b->run_capacity : 256;
+        run *p;
+        while (cap - b->run_count < count)
+            cap *= 2;
+        p = rt__realloc_array(b->runs, cap, sizeof *p);
+        if (p == NULL)
+            return (size_t)-1;
+        b->runs = p;
+        b->run_capacity = cap;
+    }
+    b->run_count += count;
+    return b->run_count - count;
+}
+
+/* How many of run r's prims go left of split s. */
+static size_t run_left(const run *r, const split *s)
+{
+    size_t n = 0;
+    int k;
+    for (k = 0; k < s->bin; k++)
+        n += r->B.n[k];
+    return n;
+}
+
+/* The top over [first .. first+n) of prims (in_spare: of spare), binned
+ * in runs run0 .. run0+runs (none: not binned yet); returns 0 when out of
+ * memory. */
 static int build_top(builder *b, size_t first, size_t n, const box3 *box, const box3 *cbox,
-                     int depth, int in_spare)
+                     int depth, int in_spare, size_t run0, size_t runs)
 {
     prim *src = in_spare ? b->spare : b->prims;
-    size_t id = new_top(b), mid, c, nc = chunks_of(n);
+    size_t id = new_top(b), mid, c, r, g, at;
     box3 lb, rb, lc, rc;
     if (id == (size_t)-1)
         return 0;
@@ -963,14 +1142,17 @@ static int build_top(builder *b, size_t first, size_t n, const box3 *box, const 
         t = &b->tasks[b->task_count];
         t->first = first;
         t->n = n;
+        t->run0 = run0;
+        t->runs = runs;
         t->box = *box;
         t->cbox = *cbox;
         t->depth = depth;
-        /* (2 first + its top index: no slice overlaps the next, and each
-         * starts at or after its place in the final array, which is the
-         * number of top nodes before it (at most id) plus the nodes of the
-         * tasks before it (at most 2 first): compacted in place in order) */
-        t->slice = 2 * first + id;
+        /* (2 first + its top index after the threads' scratch: no slice
+         * overlaps the next, and each starts after its place in the final
+         * array, which is the number of top nodes before it (at most id)
+         * plus the nodes of the tasks before it (at most 2 first):
+         * compacted in place in order) */
+        t->slice = b->workers + 2 * first + id;
         t->traverse = b->traverse;
         t->node_count = 0;
         t->in_spare = in_spare;
@@ -984,11 +1166,19 @@ static int build_top(builder *b, size_t first, size_t n, const box3 *box, const 
     b->cbox = *cbox;
     b->axis = longest_axis(cbox);
     bin_scales(cbox, b->scale);
-    pool_run(&b->pool, bin_job, b, nc);
-    for (c = 1; c < nc; c++)
-        bins_merge(&b->chunks[0].B, &b->chunks[c].B);
-    bins_costs(&b->chunks[0].B, b->unit);
-    choose_split(&b->chunks[0].B, b->axis, box, n, depth, b->traverse, &b->s);
+    if (runs == 0) {
+        runs = chunks_of(n);
+        run0 = new_runs(b, runs);
+        if (run0 == (size_t)-1)
+            return 0;
+        b->run0 = run0;
+        pool_run(&b->pool, bin_job, b, runs);
+    }
+    bins_empty(&b->B);
+    for (r = 0; r < runs; r++)     /* (in run order: the costs' sums) */
+        bins_merge(&b->B, &b->runs[run0 + r].B);
+    bins_costs(&b->B, b->unit);
+    choose_split(&b->B, b->axis, box, n, depth, b->traverse, &b->s);
     box_empty(&lc);
     box_empty(&rc);
     if (b->s.bin == BINS) {   /* (n > TASK_PRIMS: never a leaf) */
@@ -997,15 +1187,45 @@ static int build_top(builder *b, size_t first, size_t n, const box3 *box, const 
         box_empty(&rb);
         bounds_of(src + first, mid, &lb, &lc);
         bounds_of(src + first + mid, n - mid, &rb, &rc);
+        run0 = runs = 0;       /* (the children are binned anew) */
     } else {
-        pool_run(&b->pool, partition_job, b, nc);
+        /* the runs in groups of at least CHUNK_PRIMS prims (the last may
+         * have fewer), each a job; where each group's prims go */
+        g = 0;
+        b->chunks[0].first = first;
+        b->chunks[0].n = b->chunks[0].left = 0;
+        for (r = 0; r < runs; r++) {
+            chunk *ch = &b->chunks[g];
+            ch->n += b->runs[run0 + r].n;
+            ch->left += run_left(&b->runs[run0 + r], &b->s);
+            if (ch->n >= CHUNK_PRIMS && r + 1 < runs) {
+                ch[1].first = ch->first + ch->n;
+                ch[1].n = ch[1].left = 0;
+                g++;
+            }
+        }
+        b->groups = g + 1;
         mid = 0;
-        for (c = 0; c < nc; c++)
+        for (c = 0; c < b->groups; c++)
             mid += b->chunks[c].left;
+        for (c = 0, at = first; c < b->groups; c++) {
+            b->chunks[c].lpos = at;
+            at += b->chunks[c].left;
+        }
+        for (c = 0; c < b->groups; c++) {
+            b->chunks[c].rpos = at;
+            at += b->chunks[c].n - b->chunks[c].left;
+        }
         lc = b->s.lcen;
         rc = b->s.rcen;
-        b->left_total = mid;
-        pool_run(&b->pool, gather_job, b, nc);
+        child_grid(&b->grids, 1, &lc);
+        child_grid(&b->grids, 0, &rc);
+        run0 = new_runs(b, 2 * b->groups);
+        if (run0 == (size_t)-1)
+            return 0;
+        b->run0 = run0;
+        pool_run(&b->pool, scatter_job, b, b->groups);
+        runs = b->groups;
         in_spare = !in_spare;
         lb = b->s.lbox;
         rb = b->s.rbox;
@@ -1013,10 +1233,11 @@ static int build_top(builder *b, size_t first, size_t n, const box3 *box, const 
     b->top[id].node.count = 0;
     b->top[id].node.axis = (uint16_t)b->s.axis;
     set_box(&b->top[id].node, box);
-    if (!build_top(b, first, mid, &lb, &lc, depth + 1, in_spare))
+    if (!build_top(b, first, mid, &lb, &lc, depth + 1, in_spare, run0, runs))
         return 0;
     b->top[id].node.index = (uint32_t)b->top_count;
-    return build_top(b, first + mid, n - mid, &rb, &rc, depth + 1, in_spare);
+    return build_top(b, first + mid, n - mid, &rb, &rc, depth + 1, in_spare,
+                     runs ? run0 + runs : 0, runs);
 }
 
 static void free_builder(builder *b)
@@ -1026,6 +1247,7 @@ static void free_builder(builder *b)
     rt__free(b->tasks);
     rt__free(b->order);
     rt__free(b->chunks);
+    rt__free(b->runs);
 }
 
 /* Sorts the task order biggest first (insertion sort on a few dozen; the
@@ -1084,15 +1306,20 @@ rt_status rt__bvh_build_prims(rt__bvh *bvh, rt__bvh_prim *prims, size_t n, int t
     b.traverse = traverse_cost(n);
     b.pool.threads = 1;
     b.prims = prims;
-    b.scratch = rt__bvh_alloc_large(2 * n, sizeof *b.scratch);
-    b.chunks = rt__realloc_array(NULL, chunks_of(n), sizeof *b.chunks);
+    if (n > TASK_PRIMS)
+        pool_start(&b.pool, threads);
+    /* (the threads' task scratch first: growing the array for it after
+     * the top made realloc copy all of it) */
+    b.worker_prims = n < TASK_PRIMS ? n : TASK_PRIMS;
+    b.workers = (size_t)b.pool.threads * (b.worker_prims + WORKER_BIN_NODES);
+    b.scratch = rt__bvh_alloc_large(b.workers + 2 * n + max_top(n), sizeof *b.scratch);
+    /* (a node of m prims has at most m / CHUNK_PRIMS + 1 groups) */
+    b.chunks = rt__realloc_array(NULL, chunks_of(n) + 1, sizeof *b.chunks);
     if (b.scratch == NULL || b.chunks == NULL)
         goto fail;
     /* (prim and node are both 32 bytes of floats and integers: the scratch
      * nodes hold the top's spare prims until the tasks run) */
     b.spare = (prim *)(void *)b.scratch;
-    if (n > TASK_PRIMS)
-        pool_start(&b.pool, threads);
     b.first = 0;
     b.count = n;
     pool_run(&b.pool, setup_job, &b, chunks_of(n));
@@ -1104,16 +1331,14 @@ rt_status rt__bvh_build_prims(rt__bvh *bvh, rt__bvh_prim *prims, size_t n, int t
         box_grow(&cbox, b.chunks[c].cbox.lo, b.chunks[c].cbox.hi);
         b.unit &= b.chunks[c].unit;
     }
-    if (!build_top(&b, 0, n, &box, &cbox, 0, 0))
+    if (!build_top(&b, 0, n, &box, &cbox, 0, 0, 0, 0))
         goto fail;
     /* (before the scratch array moves or gets nodes) */
     pool_run(&b.pool, copy_back_job, &b, b.task_count);
     b.order = rt__realloc_array(NULL, b.task_count, sizeof *b.order);
-    /* (the slices reach 2n + top_count: see build_top) */
-    out = rt__realloc_array(b.scratch, 2 * n + b.top_count, sizeof *out);
-    if (out != NULL)
-        b.scratch = out;
-    if (b.order == NULL || out == NULL)
+    /* (the slices reach workers + 2n + top_count: see build_top) */
+    out = b.scratch;
+    if (b.order == NULL)
         goto fail;
     order_tasks(&b);
     pool_run_side(&b.pool, task_job, &b, b.task_count, side, side_arg);
