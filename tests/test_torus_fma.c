@@ -5,8 +5,9 @@
  * rays, on those rays moved by an ulp, and on seeded random rays of every
  * kind (crossing, grazing, starting in the tube, horizontal, far origins,
  * scaled directions).  The equality holds wherever Dekker's split is exact
- * (factors below 2^996 in magnitude, math/dd.h), i.e. for every ray whose
- * direction and hit times are not within a few powers of two of overflow. */
+ * (factors below 2^996 in magnitude, math/dd.h), which the torus ensures by
+ * rescaling directions whose |c|² is beyond the double range (checked on
+ * directions scaled by 2^k up to |k| = 1020). */
 #include <stdarg.h>
 #include <stddef.h>
 #include <setjmp.h>
@@ -159,11 +160,66 @@ static void torus_copies_agree_on_random_rays(void **state)
     }
 }
 
+/* Directions scaled by 2^k for |c|² beyond the double range (the torus
+ * rescales them by a power of two): every copy gives the hits of the
+ * unscaled ray, t scaled by 2^-k exactly and the same point and normal bit
+ * for bit, all finite.  (Before the polish ran on the rescaled direction,
+ * Dekker's split overflowed for k >= 998 and k <= -994 and the portable
+ * copy returned NaN normals.) */
+static void torus_scaled_directions_give_the_same_hits(void **state)
+{
+    static const int ks[] = { -1000, -994, -800, -600, 600, 800, 998, 1000, 1020 };
+    (void)state;
+    for (int i = 0; i < 2000; i++) {
+        static const double radii[] = { 0.5, 0.1, 1e-2, 1e-4 };
+        double r = radii[i % 4], th = 6.283185307179586 * urand(), m;
+        rt_vec3 p = rt_vec3_make(cos(th), sin(th), 0.5 * r * srand1());
+        rt_ray ray;
+        int e;
+        ray.dir = rt_vec3_make(srand1(), srand1(), srand1());
+        m = fmax(fabs(ray.dir.x), fmax(fabs(ray.dir.y), fabs(ray.dir.z)));
+        (void)frexp(m, &e);     /* largest component into [1/2, 1) */
+        ray.dir = rt_vec3_make(ldexp(ray.dir.x, -e), ldexp(ray.dir.y, -e), ldexp(ray.dir.z, -e));
+        if (fmin(fabs(ray.dir.x), fmin(fabs(ray.dir.y), fabs(ray.dir.z))) < 0x1p-20)
+            continue;           /* keep 2^-1000 c normal: the scaling exact */
+        ray.start = rt_vec3_add_scaled(p, ray.dir, -4.0);
+        for (int copy = 0; copy < NCOPIES; copy++) {
+            rt_hitinfo want[RT_TORUS_MAX_HITS], got[RT_TORUS_MAX_HITS];
+            int nwant = rt__torus_hit_copy(copy, r, &ray, want);
+            if (nwant < 0)
+                continue;
+            for (size_t j = 0; j < sizeof ks / sizeof ks[0]; j++) {
+                rt_ray sc = ray;
+                int n;
+                sc.dir = rt_vec3_make(ldexp(ray.dir.x, ks[j]), ldexp(ray.dir.y, ks[j]),
+                                      ldexp(ray.dir.z, ks[j]));
+                n = rt__torus_hit_copy(copy, r, &sc, got);
+                if (n != nwant)
+                    fail_msg("copy %d, k = %d: %d hits, unscaled %d", copy, ks[j], n, nwant);
+                for (int h = 0; h < n; h++) {
+                    if (!isfinite(got[h].normal.x) || !isfinite(got[h].normal.y) ||
+                        !isfinite(got[h].normal.z) ||
+                        !same_bits(got[h].t, ldexp(want[h].t, -ks[j])) ||
+                        !same_vec(got[h].normal, want[h].normal) ||
+                        !same_vec(got[h].point, want[h].point) ||
+                        got[h].is_entering != want[h].is_entering)
+                        fail_msg("copy %d, k = %d, hit %d: t = %a, normal = (%a, %a, %a); "
+                                 "unscaled t = %a, normal = (%a, %a, %a)",
+                                 copy, ks[j], h, got[h].t, got[h].normal.x, got[h].normal.y,
+                                 got[h].normal.z, want[h].t, want[h].normal.x,
+                                 want[h].normal.y, want[h].normal.z);
+                }
+            }
+        }
+    }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(torus_copies_agree_on_oracle_rays),
         cmocka_unit_test(torus_copies_agree_on_random_rays),
+        cmocka_unit_test(torus_scaled_directions_give_the_same_hits),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

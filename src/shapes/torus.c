@@ -679,7 +679,7 @@ TORUS_FN int torus_hit(double r, const rt_ray *ray, rt_hitinfo hits[RT_TORUS_MAX
     const rt_vec3 S = ray->start, c = ray->dir;
     torus_line L;
     rt_vec3 d, P0;
-    double len2, il2, tc, sq, inv, icl, t0, e, D2, R, h, lo, hi, u_start;
+    double len2, il2, tc, sq, inv, t0, e, D2, R, h, lo, hi, u_start;
     rt_vec3 cs;
     int ex;
     double A, B, C, rhoc, q0, G0;
@@ -724,7 +724,6 @@ TORUS_FN int torus_hit(double r, const rt_ray *ray, rt_hitinfo hits[RT_TORUS_MAX
     sq = sqrt(len2);                      /* |cs| */
     inv = sq * il2;                       /* 1 / |cs| */
     d = rt_vec3_scale(cs, inv);
-    icl = ex == 0 ? inv : ldexp(inv, -ex);  /* 1 / |c| */
     t0 = tc * sq;                         /* u-units: unit speed */
 
     /* 2. culling: bounding sphere, t > 0, slab */
@@ -898,18 +897,27 @@ TORUS_FN int torus_hit(double r, const rt_ray *ray, rt_hitinfo hits[RT_TORUS_MAX
                 (void)bracket_start(&L, &R3, pts, (const double (*)[3])val, sgn, noisy,
                                     ja[3], jb[3], jb[2], sd);
             roots_refine(&L, &R0, &R1, &R2, &R3);
-            /* 5. polish on F in double-double along the original ray */
-            ta = polish_t((t0 + R0.u) * icl, (t0 + pts[ja[0]]) * icl,
-                          (t0 + pts[jb[0]]) * icl, sgn[ja[0]], S, c, &K, &na, hw);
+            /* 5. polish on F in double-double along the ray S + cs t (cs: c,
+             * or c 2^-ex when c was rescaled, so that the error-free
+             * products of c and t stay exact: Dekker's split overflows above
+             * 2^996, which t or |c| reach otherwise), t back by 2^-ex */
+            ta = polish_t((t0 + R0.u) * inv, (t0 + pts[ja[0]]) * inv,
+                          (t0 + pts[jb[0]]) * inv, sgn[ja[0]], S, cs, &K, &na, hw);
             if (nj_ > 1)
-                tb = polish_t((t0 + R1.u) * icl, (t0 + pts[ja[1]]) * icl,
-                              (t0 + pts[jb[1]]) * icl, sgn[ja[1]], S, c, &K, &nb, hw);
+                tb = polish_t((t0 + R1.u) * inv, (t0 + pts[ja[1]]) * inv,
+                              (t0 + pts[jb[1]]) * inv, sgn[ja[1]], S, cs, &K, &nb, hw);
             if (nj_ > 2)
-                tc_ = polish_t((t0 + R2.u) * icl, (t0 + pts[ja[2]]) * icl,
-                               (t0 + pts[jb[2]]) * icl, sgn[ja[2]], S, c, &K, &nc, hw);
+                tc_ = polish_t((t0 + R2.u) * inv, (t0 + pts[ja[2]]) * inv,
+                               (t0 + pts[jb[2]]) * inv, sgn[ja[2]], S, cs, &K, &nc, hw);
             if (nj_ > 3)
-                td = polish_t((t0 + R3.u) * icl, (t0 + pts[ja[3]]) * icl,
-                              (t0 + pts[jb[3]]) * icl, sgn[ja[3]], S, c, &K, &nd, hw);
+                td = polish_t((t0 + R3.u) * inv, (t0 + pts[ja[3]]) * inv,
+                              (t0 + pts[jb[3]]) * inv, sgn[ja[3]], S, cs, &K, &nd, hw);
+            if (ex != 0) {
+                ta = ldexp(ta, -ex);
+                tb = ldexp(tb, -ex);
+                tc_ = ldexp(tc_, -ex);
+                td = ldexp(td, -ex);
+            }
             n = put_hit(hits, n, ray, ta, na, sgn[jb[0]] < 0);
             if (nj_ > 1)
                 n = put_hit(hits, n, ray, tb, nb, sgn[jb[1]] < 0);
