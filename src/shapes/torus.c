@@ -120,8 +120,10 @@ typedef struct torus_line {
     double pm, qm, sm;       /* magnitudes of p, q, s for the error bound */
     double ebmax;            /* the error bound at max |u| on [lo, hi]    */
     double hp;               /* 1 / (2p) when p < 0 (see first_guess)     */
+    double s2;               /* sqrt(−p/2) when p < 0 (see first_guess)   */
     rt_vec3 P0, d;
     double r;
+    double t0;               /* u-time of P0 from the start (τ = t0 + u)   */
 } torus_line;
 
 /* G = (ρ − 1)² + z² − r²: the tube's implicit function. */
@@ -182,29 +184,26 @@ TORUS_FN double fallback_iterate(double xn, double a, double b, double fa,
     return 0.5 * (a + b);
 }
 
-/* First guess in [a, b] for the root of F' next to an inflection point e
- * (F''(e) = 0: the ends flagged in crit_a / crit_b, e = ±sqrt(−p/6)): the
- * root of the local quadratic model of F', F'(e) + F'''(e) (x − e)² / 2,
- * from the end with the smaller |F'| (excellent on thin tori, where F ≈ 4 G
- * is nearly quadratic across the tube); otherwise regula falsi; the
- * midpoint as a last resort.  With F''' = 24 e, F'(e) = (4p/3) e + q and
- * e² = −p/6, (x − e)² = −2 F'(e) / F'''(e) = −p/9 + q e / (2p): hp = 1/(2p),
- * computed once per ray off the chain, leaves a product and a square root
- * between e and the guess (F'(e) itself, which the guess no longer waits
- * for, only chooses the end). */
+/* First guess in [a, b] for the root of F' on a piece whose ends are
+ * inflection points (flagged in crit_a / crit_b, e = ±sqrt(−p/6)): one
+ * Newton step for F' = 4x³ + 2px + q from a point where F' = q exactly —
+ * from 0 (F'' = 2p) on the middle piece, from ±s2 = ±sqrt(−p/2) (the outer
+ * roots of F' for q = 0; F'' = −4p there) on an outer piece:
+ * x = −q/(2p), x = ±s2 + q/(4p).  One square root (s2, beside the one for
+ * e) and hp = 1/(2p) (beside both): the quadratic model of F' at e, used
+ * before, waited for two square roots in series.  Other pieces start at
+ * the midpoint; a guess not inside falls back to regula falsi, then to the
+ * midpoint. */
 TORUS_FN double first_guess(const torus_line *L, double a, double b, double fa,
                           double fb, int crit_a, int crit_b)
 {
     double x = 0.5 * (a + b);
-    if (crit_a && (!crit_b || fabs(fa) <= fabs(fb))) {
-        double w = L->p * (-1.0 / 9.0) + L->q * a * L->hp;
-        if (w > 0.0)
-            x = a + sqrt(w);
-    } else if (crit_b) {
-        double w = L->p * (-1.0 / 9.0) + L->q * b * L->hp;
-        if (w > 0.0)
-            x = b - sqrt(w);
-    }
+    if (crit_a && crit_b)
+        x = -L->q * L->hp;
+    else if (crit_a)
+        x = L->s2 + 0.5 * L->q * L->hp;
+    else if (crit_b)
+        x = -L->s2 + 0.5 * L->q * L->hp;
     if (!(x > a && x < b))
         x = a + (b - a) * (fa / (fa - fb));
     if (!(x > a && x < b))
@@ -450,6 +449,19 @@ TORUS_FN void root_step(const torus_line *L, torus_root *R)
         R->active = 0;
         return;
     }
+    {
+        /* the polish's first (third-order) step from u leaves about
+         * |h| (F''² h² / (2F'²) + |F'''| h² / (6|F'|)) with h = −F/F' (its
+         * stop test, polish_t); when that is already below its tolerance,
+         * Halley's step here buys nothing: stop (no division: the test
+         * multiplied through by |F'|⁵) */
+        double af = fabs(f), a1 = fabs(f1), a1s = a1 * a1;
+        double lhs = af * af * af * (0.5 * f2 * f2 + fabs(24.0 * R->u * f1) * (1.0 / 6.0));
+        if (lhs <= TORUS_POLISH_TOL * fabs(L->t0 + R->u) * (a1s * a1s * a1)) {
+            R->active = 0;
+            return;
+        }
+    }
     R->u = halley_step(R->u, f, f1, f2, R->sa, &R->a, &R->b, &R->fa, &R->fb,
                        &R->fell, &done, TORUS_ROOT_STOP);
     if (done)
@@ -563,11 +575,12 @@ TORUS_FN double torus_f_dd(double t, rt_vec3 S, rt_vec3 c, const torus_dd *K,
  * to; Newton steps follow.  The iteration stops when the error left by
  * the last (third-order) step is below TORUS_POLISH_TOL |t|.
  * *nrm: the outward normal ∇F/8 = (v x, v y, (v + 2) z)/2 (= ρ ∇G/2 on
- * the surface) at the start point (sub-ulp-of-r steps do not change it). */
+ * the surface) at the t returned. */
 TORUS_FN double polish_t(double t, double ta, double tb, int sa, rt_vec3 S,
                          rt_vec3 c, const torus_dd *K, rt_vec3 *nrm, int hw)
 {
-    double c2 = (c.x * c.x + c.y * c.y) + c.z * c.z;
+    double c2 = (c.x * c.x + c.y * c.y) + c.z * c.z, te = t, ve = 0.0, xce = 0.0;
+    rt_vec3 Xe = S;
     for (int it = 0; it < TORUS_POLISH_ITER; it++) {
         rt_vec3 X;
         double xc, vh, vl, f = torus_f_dd(t, S, c, K, &X, &xc, &vh, &vl, hw);
@@ -586,11 +599,12 @@ TORUS_FN double polish_t(double t, double ta, double tb, int sa, rt_vec3 S,
             h = -f * i1;
         }
         model = fabs(f2 * h) > TORUS_NEWTON_QUAD * fabs(f1);
-        if (it == 0)    /* ∇F/8: on the surface v = 2 (ρ − 1), so this is
-                         * ρ ∇G/2 = ((ρ − 1) x, (ρ − 1) y, ρ z), without ρ */
-            *nrm = rt_vec3_make(0.5 * v * X.x, 0.5 * v * X.y, (0.5 * v + 1.0) * X.z);
+        te = t;
+        Xe = X;
+        ve = v;
+        xce = xc;
         if (f == 0.0)
-            return t;
+            break;
         if (model) {
             /* the root of f + f1 h + f2 h²/2 on the side of the root */
             double dir = (f > 0.0) == (sa > 0) ? 1.0 : -1.0;
@@ -605,7 +619,7 @@ TORUS_FN double polish_t(double t, double ta, double tb, int sa, rt_vec3 S,
                     h = h2;
             }
             if (!(h * dir > 0.0))
-                return t;
+                break;
         }
         if (!model) {
             /* Newton's second-order error, p = −F'' h² / (2F'): small here
@@ -620,15 +634,27 @@ TORUS_FN double polish_t(double t, double ta, double tb, int sa, rt_vec3 S,
             double rest = fabs(h * i1) * ((fabs(p * f2) + fabs(4.0 * xc * c2) * h * h) + 2.0 * d1);
             tn = t + (h + p);
             if (!(tn >= ta && tn <= tb))
-                return t;
-            if (rest <= TORUS_POLISH_TOL * fabs(tn))
-                return tn;
+                break;
+            if (rest <= TORUS_POLISH_TOL * fabs(tn)) {
+                t = tn;
+                break;
+            }
         } else {
             tn = t + h;
             if (!(tn >= ta && tn <= tb))
-                return t;
+                break;
         }
         t = tn;
+    }
+    {
+        /* ∇F/8 at the t returned, from the last evaluation (at te) moved
+         * by dt = t − te: X + c dt, v + dt (2 X·c + |c|² dt) (v = |X|² −
+         * (1 + r²) to ~ε², so no cancellation).  On the surface v =
+         * 2 (ρ − 1), so this is ρ ∇G/2 = ((ρ − 1) x, (ρ − 1) y, ρ z),
+         * without ρ. */
+        double dt = t - te, vn = ve + dt * (2.0 * xce + c2 * dt);
+        rt_vec3 Xn = rt_vec3_add_scaled(Xe, c, dt);
+        *nrm = rt_vec3_make(0.5 * vn * Xn.x, 0.5 * vn * Xn.y, (0.5 * vn + 1.0) * Xn.z);
     }
     return t;
 }
@@ -682,7 +708,7 @@ TORUS_FN int torus_hit(double r, const rt_ray *ray, rt_hitinfo hits[RT_TORUS_MAX
     double len2, il2, tc, sq, inv, t0, e, D2, R, h, lo, hi, u_start;
     rt_vec3 cs;
     int ex;
-    double A, B, C, rhoc, q0, G0;
+    double A, B, C, q0;
     double pts[6], val[6][3];
     int sgn[6], noisy[6], np, n = 0, lo_is_start = 0;
 
@@ -718,7 +744,13 @@ TORUS_FN int torus_hit(double r, const rt_ray *ray, rt_hitinfo hits[RT_TORUS_MAX
     il2 = 1.0 / len2;
     tc = -rt_vec3_dot(S, cs) * il2;      /* in units of cs-time */
     P0 = rt_vec3_add_scaled(S, cs, tc);
-    e = rt_vec3_dot(P0, cs) * il2;
+    {
+        /* D2 = |P0 − e cs|² = |P0|² − e (P0·cs) (e |cs|² = P0·cs), without
+         * waiting for the corrected P0: D2 starts the chain to p */
+        double pc = rt_vec3_dot(P0, cs);
+        e = pc * il2;
+        D2 = rt_vec3_dot(P0, P0) - e * pc;
+    }
     P0 = rt_vec3_add_scaled(P0, cs, -e);
     tc -= e;
     sq = sqrt(len2);                      /* |cs| */
@@ -727,7 +759,6 @@ TORUS_FN int torus_hit(double r, const rt_ray *ray, rt_hitinfo hits[RT_TORUS_MAX
     t0 = tc * sq;                         /* u-units: unit speed */
 
     /* 2. culling: bounding sphere, t > 0, slab */
-    D2 = rt_vec3_dot(P0, P0);
     R = 1.0 + r;
     if (D2 > (R + TORUS_SLACK) * (R + TORUS_SLACK))
         return 0;
@@ -777,23 +808,20 @@ TORUS_FN int torus_hit(double r, const rt_ray *ray, rt_hitinfo hits[RT_TORUS_MAX
         if (ra + TORUS_EVAL_ERR * ma < r1 && rb + TORUS_EVAL_ERR * mb < r1)
             return 0;
     }
-    rhoc = sqrt(C);
     q0 = D2 + (1.0 - r) * (1.0 + r);
-    /* s = F(0) = q0² − 4C, formed as G(P0)·H(P0) to avoid the cancellation */
-    G0 = (rhoc - 1.0) * (rhoc - 1.0) + (P0.z - r) * (P0.z + r);
     L.p = 2.0 * q0 - 4.0 * A;
     L.q = -8.0 * B;
-    L.s = G0 * (q0 + 2.0 * rhoc);
+    L.s = q0 * q0 - 4.0 * C;
     /* magnitudes of the terms that were rounded in forming p, q and s (the
      * error bound must cover the coefficients' own rounding, which for q and
      * s can be far larger than |q|, |s| after cancellation) */
     L.pm = 2.0 * q0 + 4.0 * A;
     L.qm = 8.0 * (fabs(P0.x * d.x) + fabs(P0.y * d.y));
-    L.sm = fabs(L.s) + (q0 + 2.0 * rhoc) *
-           (4.0 * fabs(rhoc - 1.0) * rhoc + (fabs(P0.z) + r) * (fabs(P0.z) + r));
+    L.sm = q0 * q0 + 4.0 * C;
     L.P0 = P0;
     L.d = d;
     L.r = r;
+    L.t0 = t0;
     L.ebmax = quartic_err(&L, -lo > hi ? lo : hi);
 
     /* 3a. critical points of F: roots of F' between the roots of F'' */
@@ -804,9 +832,11 @@ TORUS_FN int torus_hit(double r, const rt_ray *ray, rt_hitinfo hits[RT_TORUS_MAX
         int nc = 0;
         cp[nc++] = lo;
         L.hp = 0.0;
+        L.s2 = 0.0;
         if (L.p < 0.0) {
             double mm = sqrt(L.p * (-1.0 / 6.0));
             L.hp = 0.5 / L.p;
+            L.s2 = sqrt(L.p * -0.5);
             if (-mm > lo && -mm < hi) cp[nc++] = -mm;
             if (mm > lo && mm < hi) cp[nc++] = mm;
         }
