@@ -231,12 +231,17 @@ TORUS_FN double model_root(double e, double dir, const double fe[3], double sd,
 {
     double x = e - dir;
     if (sd >= 0.0) {
-        /* the two roots h2 = 2f / w (the smaller) and h1 = w / f'': h2 when
-         * it is on the side dir, else h1 (one division on the common path) */
-        double w = -(fe[1] + copysign(sd, fe[1]));
-        double h = 2.0 * fe[0] / w;
+        /* the two roots (−f' ± sd) / f'': the smaller, (sign(f') sd − f') / f''
+         * (= 2f / w, w = −(f' + sign(f') sd)), when it is on the side dir,
+         * else the larger, w / f''.  Both by the reciprocal of f'', which
+         * runs beside the square root instead of after it; the smaller
+         * one's cancellation costs only ~ε sd / |f''| absolute, far below
+         * the model's own error (the iterations and the polish start from
+         * it). */
+        double i2 = 1.0 / fe[2], ssd = copysign(sd, fe[1]);
+        double h = (ssd - fe[1]) * i2;
         if (!(h * dir > 0.0)) {
-            double h1 = w / fe[2];
+            double h1 = -(fe[1] + ssd) * i2;
             if (h1 * dir > 0.0)
                 h = h1;
         }
