@@ -1,4 +1,5 @@
 /* Scenes: ownership, commit rules, closest hit and shadow feelers. */
+#include <stddef.h>
 #include "test_util.h"
 #include "rt/scene.h"
 #include "scene/object.h"
@@ -166,6 +167,71 @@ static void scene_commit_shares_equal_materials(void **state)
     rt_scene_destroy(s);
 }
 
+/* The merge compares coefficients as doubles: -0 == +0, any nonzero
+ * fresnel is the same switch, and a one-ulp change in any of the 20
+ * coefficients is another material (the words the hash reads).  Each
+ * material twice, so every one merges with its copy; 42 of them grow the
+ * set past its first size. */
+static void scene_commit_merges_by_coefficient(void **state)
+{
+    enum { KINDS = 42 };
+    static const size_t coefficient[20] = {
+        offsetof(rt_material, ambient.r), offsetof(rt_material, ambient.g),
+        offsetof(rt_material, ambient.b), offsetof(rt_material, diffuse.r),
+        offsetof(rt_material, diffuse.g), offsetof(rt_material, diffuse.b),
+        offsetof(rt_material, specular.r), offsetof(rt_material, specular.g),
+        offsetof(rt_material, specular.b), offsetof(rt_material, emissive.r),
+        offsetof(rt_material, emissive.g), offsetof(rt_material, emissive.b),
+        offsetof(rt_material, shininess), offsetof(rt_material, reflectivity.r),
+        offsetof(rt_material, reflectivity.g), offsetof(rt_material, reflectivity.b),
+        offsetof(rt_material, transparency.r), offsetof(rt_material, transparency.g),
+        offsetof(rt_material, transparency.b), offsetof(rt_material, ior)};
+    rt_scene *s = NULL;
+    rt_object *o[2 * KINDS];
+    rt_material m[KINDS];
+    double *c;
+    int i, j;
+    (void)state;
+    for (i = 0; i < KINDS; i++) {
+        rt_material_init(&m[i]);
+        m[i].specular = rt_color_make(0.25, 0.25, 0.25);
+    }
+    /* 0..19: one coefficient one ulp up, in memory order */
+    for (i = 0; i < 20; i++) {
+        c = (double *)(void *)((unsigned char *)&m[i] + coefficient[i]);
+        *c = nextafter(*c, 2.0);
+    }
+    m[20].fresnel = 1;
+    m[21].specular.g = 0.5;
+    for (i = 22; i < KINDS - 1; i++)     /* (the last: the base itself) */
+        m[i].diffuse.b = 0.01 * i;
+    assert_int_equal(rt_scene_create(&s), RT_OK);
+    for (i = 0; i < 2 * KINDS; i++) {
+        rt_material mi = m[i % KINDS];
+        if (i >= KINDS) {
+            /* the copy: -0 for every +0, another nonzero fresnel */
+            for (j = 0; j < 20; j++) {
+                c = (double *)(void *)((unsigned char *)&mi + coefficient[j]);
+                if (*c == 0)
+                    *c = -0.0;
+            }
+            if (mi.fresnel)
+                mi.fresnel = 7;
+        }
+        o[i] = sphere_at(3.0 * i, 0, 0, 1);
+        assert_int_equal(rt_object_set_material(o[i], &mi), RT_OK);
+        assert_int_equal(rt_scene_add_object(s, o[i]), RT_OK);
+    }
+    assert_int_equal(rt_scene_commit(s), RT_OK);
+    for (i = 0; i < KINDS; i++) {
+        assert_ptr_equal(o[i]->mat, o[i + KINDS]->mat);
+        assert_int_equal(o[i]->mat->refs, 2);
+        for (j = 0; j < i; j++)
+            assert_true(o[i]->mat != o[j]->mat);
+    }
+    rt_scene_destroy(s);
+}
+
 /* many spheres on a jittered grid, built with `threads` */
 static rt_scene *sphere_field(int threads)
 {
@@ -245,6 +311,7 @@ int main(void)
         cmocka_unit_test(scene_committed_scene_and_objects_are_frozen),
         cmocka_unit_test(scene_bad_lights_and_colours_are_refused),
         cmocka_unit_test(scene_commit_shares_equal_materials),
+        cmocka_unit_test(scene_commit_merges_by_coefficient),
         cmocka_unit_test(scene_build_threads_give_the_same_answers),
         cmocka_unit_test(scene_build_threads_are_checked),
     };

@@ -1,5 +1,6 @@
 /* rt_scene: the object and light lists, commit, closest-hit and shadow queries. */
 #include <float.h>
+#include <stddef.h>
 #include <string.h>
 #include "scene/scene.h"
 #include "shapes/sphere.h"
@@ -220,49 +221,61 @@ static int any_transparent(const rt_object *o)
 
 /* ---- one block per distinct material ------------------------------------ */
 
-/* A coefficient's bits, with −0 as +0 (the same coefficient). */
-static uint64_t coeff_bits(double v)
+/* rt_material's 20 coefficients are contiguous doubles (the colors are three
+ * doubles, and ior, the last, sits at 19 doubles), so one memcpy reads
+ * them as words. */
+typedef char material_words_contiguous[(sizeof(rt_color) == 3 * sizeof(double) &&
+                                        offsetof(rt_material, ior) == 19 * sizeof(double))
+                                           ? 1 : -1];
+#define MATERIAL_WORDS 20
+
+/* Validation lets no coefficient be negative or NaN, so a word's sign bit is
+ * set only on -0: with it dropped (the words doubled), equal coefficients
+ * are equal words and different ones different. */
+static void material_words(const rt_material *m, uint64_t w[MATERIAL_WORDS])
 {
-    uint64_t b;
-    if (v == 0) v = 0;
-    memcpy(&b, &v, sizeof b);
-    return b;
+    memcpy(w, m, MATERIAL_WORDS * sizeof *w);
 }
 
-/* Every coefficient's bits times its own odd constant, summed, then mixed:
- * independent multiplies (commit hashes the material of every object; the
- * xor-shift chain this replaces was a third of commit's pass over the
- * objects at 10^6, perf 2026-12-14). */
+/* The doubled words in pairs, each plus its own odd constant, multiplied
+ * and summed (NH: half the multiplies of a product per word; an odd factor
+ * keeps a change in either word a change in the sum), then mixed
+ * (murmur3's finalizer: the sum's high bits reach the table index).  The
+ * former per-coefficient -0 test, copy and multiply were 280 instructions a
+ * call, 42 % of the merge (callgrind 2026-12-19). */
 static uint64_t material_hash(const rt_material *m)
 {
-    const double v[20] = {m->ambient.r, m->ambient.g, m->ambient.b,
-                          m->diffuse.r, m->diffuse.g, m->diffuse.b,
-                          m->specular.r, m->specular.g, m->specular.b,
-                          m->emissive.r, m->emissive.g, m->emissive.b,
-                          m->reflectivity.r, m->reflectivity.g, m->reflectivity.b,
-                          m->transparency.r, m->transparency.g, m->transparency.b,
-                          m->shininess, m->ior};
-    uint64_t h = m->fresnel != 0, k = 0x9e3779b97f4a7c15ULL;
+    static const uint64_t key[MATERIAL_WORDS] = {
+        0x9e3779b97f4a7c15ULL, 0xc2b2ae3d27d4eb4fULL, 0x165667b19e3779f9ULL,
+        0x85ebca77c2b2ae63ULL, 0x27d4eb2f165667c5ULL, 0xff51afd7ed558ccdULL,
+        0xc4ceb9fe1a85ec53ULL, 0x94d049bb133111ebULL, 0xbf58476d1ce4e5b9ULL,
+        0x2545f4914f6cdd1dULL, 0xd6e8feb86659fd93ULL, 0xa0761d6478bd642fULL,
+        0xe7037ed1a0b428dbULL, 0x8ebc6af09c88c6e3ULL, 0x589965cc75374cc3ULL,
+        0x1d8e4e27c47d124fULL, 0xcbf29ce484222325ULL, 0x2127599bf4325c37ULL,
+        0x5851f42d4c957f2dULL, 0x14057b7ef767814fULL};
+    uint64_t w[MATERIAL_WORDS], h = (uint64_t)(m->fresnel != 0);
     int i;
-    for (i = 0; i < 20; i++) {
-        uint64_t b = coeff_bits(v[i]);
-        h += (b ^ (b >> 32)) * k;
-        k += 0x632be59bd9b4e01aULL;    /* (even: k stays odd) */
-    }
-    h ^= h >> 31;
-    h *= 0x94d049bb133111ebULL;
-    return h ^ (h >> 29);
+    material_words(m, w);
+    for (i = 0; i < MATERIAL_WORDS; i += 2)
+        h += (2 * w[i] + key[i]) * (2 * w[i + 1] + key[i + 1]);
+    h ^= h >> 33;
+    h *= 0xff51afd7ed558ccdULL;
+    h ^= h >> 33;
+    h *= 0xc4ceb9fe1a85ec53ULL;
+    return h ^ (h >> 33);
 }
 
-static int color_eq(rt_color a, rt_color b) { return a.r == b.r && a.g == b.g && a.b == b.b; }
-
+/* Equal coefficients (== on doubles, -0 == +0: the words' differences
+ * with the sign bits dropped) and the same Fresnel switch. */
 static int material_eq(const rt_material *a, const rt_material *b)
 {
-    return color_eq(a->ambient, b->ambient) && color_eq(a->diffuse, b->diffuse) &&
-           color_eq(a->specular, b->specular) && color_eq(a->emissive, b->emissive) &&
-           color_eq(a->reflectivity, b->reflectivity) &&
-           color_eq(a->transparency, b->transparency) && a->shininess == b->shininess &&
-           a->ior == b->ior && (a->fresnel != 0) == (b->fresnel != 0);
+    uint64_t x[MATERIAL_WORDS], y[MATERIAL_WORDS], d = 0;
+    int i;
+    material_words(a, x);
+    material_words(b, y);
+    for (i = 0; i < MATERIAL_WORDS; i++)
+        d |= x[i] ^ y[i];
+    return (d << 1) == 0 && (a->fresnel != 0) == (b->fresnel != 0);
 }
 
 /* A set of the distinct material blocks met so far: open addressing, grown
