@@ -242,7 +242,7 @@ static void material_words(const rt_material *m, uint64_t w[MATERIAL_WORDS])
  * keeps a change in either word a change in the sum), then mixed
  * (murmur3's finalizer: the sum's high bits reach the table index).  The
  * former per-coefficient -0 test, copy and multiply were 280 instructions a
- * call, 42 % of the merge (callgrind 2026-12-19). */
+ * call, 42 % of the merge (callgrind 2026-12-17). */
 static uint64_t material_hash(const rt_material *m)
 {
     static const uint64_t key[MATERIAL_WORDS] = {
