@@ -242,78 +242,77 @@ static void sphere_packet_roots_are_the_one_ray_roots(void **state)
     assert_true(misses >= clear_misses && roots >= clear_hits);
 }
 
+/* Generic rays for the plane-time tests: components of every scale from
+ * 1e-8 to 1e8, and about one in twelve replaced by one of the `nodd` odd
+ * values (zeros, subnormals, huge, or non-finite ones). */
+static void plane_test_rays(double s[3][RT_PACKET_MAX], double c[3][RT_PACKET_MAX], int n,
+                            long round, const double *odd, size_t nodd)
+{
+    int i, a;
+    for (i = 0; i < n; i++)
+        for (a = 0; a < 3; a++) {
+            s[a][i] = uniform(-1, 1) * pow(10.0, uniform(-8, 8));
+            c[a][i] = uniform(-1, 1) * pow(10.0, uniform(-8, 8));
+            if ((round + i + a) % 11 == 0)
+                s[a][i] = odd[(size_t)(round + i) % nodd];
+            if ((round + 3 * i + a) % 13 == 0)
+                c[a][i] = odd[(size_t)(round + 2 * i) % nodd];
+        }
+}
+
+/* The vector plane times t[0..n) against rt__plane_time, bit for bit (NaN
+ * for no hit); counts the hits and the misses. */
+static void check_plane_times(double s[3][RT_PACKET_MAX], double c[3][RT_PACKET_MAX], int n,
+                              const double *t, long *hits, long *misses)
+{
+    int i;
+    for (i = 0; i < n; i++) {
+        rt_ray g = rt_ray_make(rt_vec3_make(s[0][i], s[1][i], s[2][i]),
+                               rt_vec3_make(c[0][i], c[1][i], c[2][i]));
+        double want;
+        if (rt__plane_time(&g, &want)) {
+            assert_true(t[i] == want);
+            (*hits)++;
+        } else {
+            assert_true(isnan(t[i]));
+            (*misses)++;
+        }
+    }
+}
+
 /* The packet's plane times are rt__plane_time's, bit for bit, including
  * parallel rays, rays starting on the plane, and non-finite input. */
 static void plane_times_match_one_ray_at_a_time(void **state)
 {
-    enum { N = 64 };
     static const double odd[] = { 0.0, -0.0, 1e-310, 1e300, -1e300, INFINITY, -INFINITY, NAN };
-    double s[3][N], c[3][N], t[N];
+    double s[3][RT_PACKET_MAX], c[3][RT_PACKET_MAX], t[RT_PACKET_MAX];
     const double *const sp[3] = { s[0], s[1], s[2] };
     const double *const cp[3] = { c[0], c[1], c[2] };
-    long hits = 0, round;
+    long hits = 0, misses = 0, round;
     (void)state;
     for (round = 0; round < 2000; round++) {
-        int i, a;
-        for (i = 0; i < N; i++)
-            for (a = 0; a < 3; a++) {
-                s[a][i] = uniform(-1, 1) * pow(10.0, uniform(-8, 8));
-                c[a][i] = uniform(-1, 1) * pow(10.0, uniform(-8, 8));
-                if ((round + i + a) % 11 == 0)
-                    s[a][i] = odd[(size_t)(round + i) % 8];
-                if ((round + 3 * i + a) % 13 == 0)
-                    c[a][i] = odd[(size_t)(round + 2 * i) % 8];
-            }
-        rt__plane_times(N, sp, cp, t);
-        for (i = 0; i < N; i++) {
-            rt_ray g = rt_ray_make(rt_vec3_make(s[0][i], s[1][i], s[2][i]),
-                                   rt_vec3_make(c[0][i], c[1][i], c[2][i]));
-            double want;
-            if (rt__plane_time(&g, &want)) {
-                assert_true(t[i] == want);
-                hits++;
-            } else {
-                assert_true(isnan(t[i]));
-            }
-        }
+        plane_test_rays(s, c, RT_PACKET_MAX, round, odd, 8);
+        rt__plane_times(RT_PACKET_MAX, sp, cp, t);
+        check_plane_times(s, c, RT_PACKET_MAX, t, &hits, &misses);
     }
     assert_true(hits > 20000);
 }
 
 /* The finite-input plane times (z components only) are rt__plane_time's,
  * bit for bit, for finite rays of every scale, parallel rays and rays
- * starting on the plane. */
+ * starting on the plane (61 rays: a length that is not a multiple of the
+ * vector width). */
 static void finite_plane_times_match_one_ray_at_a_time(void **state)
 {
     enum { N = 61 };
     static const double odd[] = { 0.0, -0.0, 1e-310, -1e-310, 1e300, -1e300, DBL_MAX };
-    double s[3][N], c[3][N], t[N];
+    double s[3][RT_PACKET_MAX], c[3][RT_PACKET_MAX], t[RT_PACKET_MAX];
     long hits = 0, misses = 0, round;
     (void)state;
     for (round = 0; round < 2000; round++) {
-        int i, a;
-        for (i = 0; i < N; i++)
-            for (a = 0; a < 3; a++) {
-                s[a][i] = uniform(-1, 1) * pow(10.0, uniform(-8, 8));
-                c[a][i] = uniform(-1, 1) * pow(10.0, uniform(-8, 8));
-                if ((round + i + a) % 11 == 0)
-                    s[a][i] = odd[(size_t)(round + i) % 7];
-                if ((round + 3 * i + a) % 13 == 0)
-                    c[a][i] = odd[(size_t)(round + 2 * i) % 7];
-            }
+        plane_test_rays(s, c, N, round, odd, 7);
         rt__plane_times_finite(N, s[2], c[2], t);
-        for (i = 0; i < N; i++) {
-            rt_ray g = rt_ray_make(rt_vec3_make(s[0][i], s[1][i], s[2][i]),
-                                   rt_vec3_make(c[0][i], c[1][i], c[2][i]));
-            double want;
-            if (rt__plane_time(&g, &want)) {
-                assert_true(t[i] == want);
-                hits++;
-            } else {
-                assert_true(isnan(t[i]));
-                misses++;
-            }
-        }
+        check_plane_times(s, c, N, t, &hits, &misses);
     }
     assert_true(hits > 20000 && misses > 20000);
 }
