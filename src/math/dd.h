@@ -54,18 +54,40 @@ static inline double rt__dd_prod_err_split(double p, double ah, double al,
     return ((ah * bh - p) + ah * bl + al * bh) + al * bl;
 }
 
+/* The two products with the error term from a fused multiply-add: one
+ * instruction where the target has it — where the compiler says so
+ * (FP_FAST_FMA), or in code compiled for such a target (a function with
+ * __attribute__((target("fma"))) or inlined into one), where GNU C's
+ * __builtin_fma is the instruction whatever FP_FAST_FMA says for the file.
+ * The values are those of the split versions bit for bit: either way the
+ * error term is the exact a b − p (a double when the product does not
+ * underflow), and p is the same fl(a b). */
+#if defined(__GNUC__)
+#  define RT__DD_FMA __builtin_fma
+#else
+#  define RT__DD_FMA fma
+#endif
+static inline double rt__dd_two_prod_fma(double a, double b, double *e)
+{
+    double p = a * b;
+    *e = RT__DD_FMA(a, b, -p);
+    return p;
+}
+static inline double rt__dd_two_sqr_fma(double a, double *e)
+{
+    double p = a * a;
+    *e = RT__DD_FMA(a, a, -p);
+    return p;
+}
+
 #if defined(FP_FAST_FMA)
 static inline double rt__dd_two_prod(double a, double b, double *e)
 {
-    double p = a * b;
-    *e = fma(a, b, -p);
-    return p;
+    return rt__dd_two_prod_fma(a, b, e);
 }
 static inline double rt__dd_two_sqr(double a, double *e)
 {
-    double p = a * a;
-    *e = fma(a, a, -p);
-    return p;
+    return rt__dd_two_sqr_fma(a, e);
 }
 #else
 static inline double rt__dd_two_prod(double a, double b, double *e)
@@ -81,28 +103,6 @@ static inline double rt__dd_two_sqr(double a, double *e)
     double p = a * a, ah, al;
     rt__dd_split(a, &ah, &al);
     *e = ((ah * ah - p) + 2.0 * ah * al) + al * al;
-    return p;
-}
-#endif
-
-/* The same two products with the error term from a fused multiply-add, for
- * code compiled for a target that has the instruction (a function with
- * __attribute__((target("fma"))) or inlined into one), where __builtin_fma
- * is one instruction whatever FP_FAST_FMA says for the file.  The values are
- * those of the split versions bit for bit: either way the error term is the
- * exact a b − p (a double when the product does not underflow), and p is
- * the same fl(a b).  GNU C only (gcc, clang). */
-#if defined(__GNUC__)
-static inline double rt__dd_two_prod_fma(double a, double b, double *e)
-{
-    double p = a * b;
-    *e = __builtin_fma(a, b, -p);
-    return p;
-}
-static inline double rt__dd_two_sqr_fma(double a, double *e)
-{
-    double p = a * a;
-    *e = __builtin_fma(a, a, -p);
     return p;
 }
 #endif
