@@ -47,6 +47,25 @@ must "--gamma does not change a PFM" cmp -s "$tmp/g.pfm" "$tmp/l.pfm"
 expect 0 "an image taller than a band, in blocks" -- "$rr" "$tmp/ball.pov" -o "$tmp/b1.ppm" -W 24 -H 150 --block 3
 expect 0 "the same with two threads" -- "$rr" "$tmp/ball.pov" -o "$tmp/b2.ppm" -W 24 -H 150 --block 3 --threads 2
 must "bands and threads do not change the image" cmp -s "$tmp/b1.ppm" "$tmp/b2.ppm"
+expect 0 "three threads, a short last band" -- "$rr" "$tmp/ball.pov" -o "$tmp/b3.ppm" -W 24 -H 150 --block 3 --threads 3
+must "three threads do not change the image" cmp -s "$tmp/b1.ppm" "$tmp/b3.ppm"
+# The banded bytes against the floats of one whole render (PFM: bottom row
+# first, after the 15-byte header "PF\n24 150\n-1.0\n"), each float as a
+# linear byte round(255 clamp(v)): a band written to the wrong rows, or
+# converted twice, shows here (the cmp checks above compare bands with bands).
+expect 0 "the same image as floats" -- "$rr" "$tmp/ball.pov" -o "$tmp/b.pfm" -W 24 -H 150 --block 3
+expect 0 "and as linear bytes" -- "$rr" "$tmp/ball.pov" -o "$tmp/bl.ppm" -W 24 -H 150 --block 3 --gamma 1.0 --threads 2
+floats_match_bytes() {
+    { od -An -v -t f4 -j 15 "$1"; echo END; od -An -v -t u1 -j 14 "$2"; } | awk -v row=72 -v h=150 '
+        $1 == "END" { bytes = 1; next }
+        { for (i = 1; i <= NF; i++) {
+              if (!bytes) { f[nf++] = $i + 0; continue }
+              r = int(nb / row); k = (h - 1 - r) * row + nb % row; v = f[k]; nb++
+              want = v <= 0 ? 0 : v >= 1 ? 255 : int(255 * v + 0.5)
+              if ($i + 0 != want) bad++ } }
+        END { exit !(nf == h * row && nb == nf && bad == 0) }'
+}
+must "banded bytes are the whole render's floats" floats_match_bytes "$tmp/b.pfm" "$tmp/bl.ppm"
 expect 0 "--help" -- "$rr" --help
 must "--help prints usage" grep -q "usage: rt-render" "$tmp/out"
 expect 1 "a syntax error is a scene error" -- "$rr" "$tmp/broken.pov" -o "$tmp/x.png"

@@ -42,9 +42,11 @@ static void *image_alloc(size_t bytes)
     return malloc(bytes ? bytes : 1);
 }
 
-/* Rows rendered at a time when the output is 8-bit (then only the bytes are
- * kept whole): 64 rows of 1080p floats are 1.5 MB, reused. */
-#define RT_RENDER_TOOL_BAND 64
+/* Rows a thread renders at a time when the output is 8-bit (then only the
+ * bytes are kept whole): 32 rows of 1080p floats are 0.7 MB, reused; a band
+ * is one row of the core's 32-pixel tiles, and 34 bands of 1080p leave a
+ * thread idle for at most one band at the end. */
+#define RT_RENDER_TOOL_BAND 32
 
 static void usage(FILE *f)
 {
@@ -255,17 +257,17 @@ int main(int argc, char **argv)
         const char *dot = strrchr(out_path, '.');
         is_pfm = !strcmp(dot, ".pfm") || !strcmp(dot, ".PFM");
     }
-    /* one ray per pixel or block into an 8-bit file: band by band */
+    /* one ray per pixel or block into an 8-bit file: band by band, each
+     * thread through its own band buffer */
     banded = !is_pfm && aa <= 1;
     band_rows = (RT_RENDER_TOOL_BAND + block - 1) / block * block;
-    if (banded) {
-        rgb = malloc((size_t)width * (size_t)(band_rows < height ? band_rows : height) * 3 *
-                     sizeof *rgb);
+    if (band_rows > height)
+        band_rows = height;
+    if (banded)
         bytes = image_alloc((size_t)width * (size_t)height * 3);
-    } else {
+    else
         rgb = image_alloc((size_t)width * (size_t)height * 3 * sizeof *rgb);
-    }
-    if (rgb == NULL || (banded && bytes == NULL)) {
+    if (banded ? bytes == NULL : rgb == NULL) {
         fprintf(stderr, "rt-render: out of memory for a %dx%d image\n", width, height);
         rc = 3;
         goto release;

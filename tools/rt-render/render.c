@@ -21,7 +21,6 @@ typedef struct shared {
     int pass;            /* 0: first pass, 1: adaptive refinement */
     unsigned char *refine;
     unsigned long long rays, rays_total;
-    int band_y0, band_rows;   /* the band being rendered (0 rows: none) */
     double t0, last_draw;
     rt_status status;
 } shared;
@@ -123,6 +122,17 @@ static void draw(shared *sh, int final)
     fflush(stderr);
 }
 
+static void stats_add(rt_render_stats *to, const rt_render_stats *from)
+{
+    size_t k;
+    to->primary_rays += from->primary_rays;
+    to->shadow_rays += from->shadow_rays;
+    to->reflected_rays += from->reflected_rays;
+    to->refracted_rays += from->refracted_rays;
+    for (k = 0; k < sizeof from->shape_tests / sizeof from->shape_tests[0]; k++)
+        to->shape_tests[k] += from->shape_tests[k];
+}
+
 static void *worker(void *arg)
 {
     shared *sh = arg;
@@ -142,15 +152,7 @@ static void *worker(void *arg)
         st = do_row(sh, y, &rays, &stats);
         pthread_mutex_lock(&sh->lock);
         sh->rays += rays;
-        {
-            size_t k;
-            sh->r->stats.primary_rays += stats.primary_rays;
-            sh->r->stats.shadow_rays += stats.shadow_rays;
-            sh->r->stats.reflected_rays += stats.reflected_rays;
-            sh->r->stats.refracted_rays += stats.refracted_rays;
-            for (k = 0; k < sizeof stats.shape_tests / sizeof stats.shape_tests[0]; k++)
-                sh->r->stats.shape_tests[k] += stats.shape_tests[k];
-        }
+        stats_add(&sh->r->stats, &stats);
         sh->rows_done++;
         if (st != RT_OK && sh->status == RT_OK)
             sh->status = st;
@@ -172,59 +174,118 @@ void tool_apply_gamma(float *rgb, size_t n, double gamma)
 static int on_progress(const rt_progress_args *a)
 {
     shared *sh = a->user;
-    /* a.fraction is of the current band (the whole image without bands) */
-    double f = sh->band_rows > 0
-                   ? (sh->band_y0 + a->fraction * sh->band_rows) / (double)sh->total_rows
-                   : a->fraction;
-    sh->rows_done = (int)(f * sh->total_rows);
-    sh->rays = (unsigned long long)(f * (double)sh->rays_total);
+    sh->rays = (unsigned long long)(a->fraction * (double)sh->rays_total);
     draw(sh, 0);
     return 0;
 }
 
-/* One ray per pixel or block over the whole image: one call of the core's
- * own tiled, threaded loop (square tiles keep neighbouring rays together,
- * which a row at a time would not). */
+/* One band thread: takes the next band of rows, renders it on this thread
+ * through its own band buffer and converts it into the bytes.  The
+ * conversion so runs beside the other threads' rendering, and no thread
+ * waits at the end of each band for the slowest tile of the others, as
+ * when the core's threads rendered the bands one after another (seed.pov,
+ * 1080p, 2 threads: 0.18–0.22 s that way, against 0.16–0.17 s for one call
+ * over the whole image; docs/performance.md). */
+static void *band_worker(void *arg)
+{
+    shared *sh = arg;
+    tool_render *r = sh->r;
+    int b = r->block;
+    float *rgb = malloc((size_t)r->width * (size_t)r->band_rows * 3 * sizeof *rgb);
+    pthread_mutex_lock(&sh->lock);
+    if (rgb == NULL && sh->status == RT_OK)
+        sh->status = RT_ERR_OUT_OF_MEMORY;
+    pthread_mutex_unlock(&sh->lock);
+    for (;;) {
+        rt_render_options o;
+        rt_render_stats stats;
+        rt_status st;
+        int y0, rows;
+        pthread_mutex_lock(&sh->lock);
+        if (sh->status != RT_OK || sh->next_row >= r->height) {
+            pthread_mutex_unlock(&sh->lock);
+            break;
+        }
+        y0 = sh->next_row;
+        sh->next_row += r->band_rows;
+        pthread_mutex_unlock(&sh->lock);
+        rows = r->height - y0 < r->band_rows ? r->height - y0 : r->band_rows;
+        memset(&stats, 0, sizeof stats);
+        rt_render_options_init(&o, r->width, r->height);
+        o.block_size = b;
+        o.region_only = 1;
+        o.y0 = y0;
+        o.y1 = y0 + rows;
+        o.stats = &stats;
+        st = rt_render(r->scene, r->cam, &o, rgb);
+        if (st == RT_OK) {
+            tool_apply_gamma(rgb, (size_t)r->width * (size_t)rows * 3, r->gamma);
+            st = rt_image_to_bytes(rgb, r->width, rows, r->transfer,
+                                   r->bytes + (size_t)y0 * (size_t)r->width * 3);
+        }
+        pthread_mutex_lock(&sh->lock);
+        stats_add(&r->stats, &stats);
+        sh->rays += (unsigned long long)((r->width + b - 1) / b) *
+                    (unsigned long long)((rows + b - 1) / b);
+        sh->rows_done += rows;
+        if (st != RT_OK && sh->status == RT_OK)
+            sh->status = st;
+        if (r->progress)
+            draw(sh, 0);
+        pthread_mutex_unlock(&sh->lock);
+    }
+    free(rgb);
+    return NULL;
+}
+
+/* Starts `worker` on r->threads threads (the caller's one of them) and
+ * waits for them; fewer start if the system refuses some: the same image. */
+static void run_threads(shared *sh, void *(*fn)(void *))
+{
+    int n = sh->r->threads < 1 ? 1 : sh->r->threads, i, started = 0;
+    pthread_t *th = NULL;
+    if (n > 1 && (th = malloc((size_t)(n - 1) * sizeof *th)) != NULL)
+        for (i = 0; i < n - 1; i++) {
+            if (pthread_create(&th[i], NULL, fn, sh) != 0)
+                break;
+            started++;
+        }
+    fn(sh);
+    for (i = 0; i < started; i++)
+        pthread_join(th[i], NULL);
+    free(th);
+}
+
+/* One ray per pixel or block over the whole image: into floats, one call
+ * of the core's own tiled, threaded loop (square tiles keep neighbouring
+ * rays together, which a row at a time would not); into bytes, bands of
+ * rows on the tool's threads (band_worker). */
 static rt_status run_whole(shared *sh)
 {
     tool_render *r = sh->r;
-    rt_render_options o;
     int b = r->aa <= 1 ? r->block : 1;
     rt_status st;
-    rt_render_options_init(&o, r->width, r->height);
-    o.block_size = b;
-    o.threads = r->threads < 1 ? 1 : r->threads;
-    o.stats = &r->stats;
     sh->total_rows = r->height;
     sh->rays_total = (unsigned long long)((r->width + b - 1) / b) *
                      (unsigned long long)((r->height + b - 1) / b);
     sh->t0 = now();
     sh->last_draw = 0;
-    if (r->progress) {
-        o.progress = on_progress;
-        o.progress_user = sh;
-    }
-    if (r->bytes == NULL) {
-        st = rt_render(r->scene, r->cam, &o, r->rgb);
+    if (r->bytes != NULL) {
+        sh->next_row = 0;
+        sh->rows_done = 0;
+        run_threads(sh, band_worker);
+        st = sh->status;
     } else {
-        /* band by band through r->rgb, each converted to bytes at once: a
-         * 1080p float image is 25 MB of fresh pages, its bytes 6 MB */
-        int y0;
-        st = RT_OK;
-        o.region_only = 1;
-        for (y0 = 0; st == RT_OK && y0 < r->height; y0 += r->band_rows) {
-            int rows = r->height - y0 < r->band_rows ? r->height - y0 : r->band_rows;
-            sh->band_y0 = y0;
-            sh->band_rows = rows;
-            o.y0 = y0;
-            o.y1 = y0 + rows;
-            st = rt_render(r->scene, r->cam, &o, r->rgb);
-            if (st == RT_OK) {
-                tool_apply_gamma(r->rgb, (size_t)r->width * (size_t)rows * 3, r->gamma);
-                st = rt_image_to_bytes(r->rgb, r->width, rows, r->transfer,
-                                       r->bytes + (size_t)y0 * (size_t)r->width * 3);
-            }
+        rt_render_options o;
+        rt_render_options_init(&o, r->width, r->height);
+        o.block_size = b;
+        o.threads = r->threads < 1 ? 1 : r->threads;
+        o.stats = &r->stats;
+        if (r->progress) {
+            o.progress = on_progress;
+            o.progress_user = sh;
         }
+        st = rt_render(r->scene, r->cam, &o, r->rgb);
     }
     if (st == RT_OK) {
         sh->rays = sh->rays_total;
@@ -237,30 +298,13 @@ static rt_status run_whole(shared *sh)
 
 static rt_status run_pass(shared *sh)
 {
-    tool_render *r = sh->r;
-    int n = r->threads < 1 ? 1 : r->threads, i, started = 0;
-    pthread_t *th = NULL;
     sh->next_row = 0;
     sh->rows_done = 0;
-    sh->total_rows = r->height;
+    sh->total_rows = sh->r->height;
     sh->t0 = now();
     sh->last_draw = 0;
-    if (n > 1) {
-        th = malloc((size_t)n * sizeof *th);
-        if (th == NULL)
-            return RT_ERR_OUT_OF_MEMORY;
-        for (i = 0; i < n; i++) {
-            if (pthread_create(&th[i], NULL, worker, sh) != 0)
-                break;
-            started++;
-        }
-    }
-    if (started == 0)
-        worker(sh);
-    for (i = 0; i < started; i++)
-        pthread_join(th[i], NULL);
-    free(th);
-    if (r->progress)
+    run_threads(sh, worker);
+    if (sh->r->progress)
         draw(sh, 1);
     return sh->status;
 }

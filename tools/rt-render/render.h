@@ -15,11 +15,11 @@ typedef struct tool_render {
     int block;           /* block size (aa == 1 only)                         */
     int threads;
     int progress;        /* draw a progress bar on stderr                     */
-    float *rgb;          /* out: width * height * 3; or, when `bytes` is set,
-                            a band of band_rows rows the render goes through  */
-    unsigned char *bytes;/* out, optional (one ray per pixel or block only):
-                            width * height * 3 bytes, converted band by band  */
-    int band_rows;
+    float *rgb;          /* out: width * height * 3 (unused with `bytes`)     */
+    unsigned char *bytes;/* out, instead of rgb (one ray per pixel or block
+                            only): width * height * 3 bytes, rendered and
+                            converted band by band on the tool's threads   */
+    int band_rows;       /* with `bytes`: rows per band, whole blocks       */
     rt_transfer transfer;/* of `bytes`                                        */
     double gamma;        /* > 0 and not 1: floats raised to 1/gamma first     */
     /* results */
