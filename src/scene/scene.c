@@ -540,6 +540,30 @@ size_t rt_scene_light_count(const rt_scene *scene) { return scene ? scene->light
 /* The running closest hit of a query (hit.t = +inf while nothing is hit). */
 typedef rt__closest closest;
 
+/* Whether plane o may be met by `ray` at a time in (0, tmax): that time from
+ * the generic ray's z components alone, formed by the very operations of
+ * rt__object_generic_ray and rt__plane_time.  rt__plane_time gives this
+ * time or no hit (it also refuses non-finite x and y components, and
+ * cz = 0), so a time outside (0, tmax), or NaN, is no hit either way; only
+ * inside it does the full test decide.  Exact, no tolerance: a feeler or
+ * ray that leaves the floor's side of the light is dismissed for two dot
+ * products instead of the whole generic ray. */
+static int plane_may_hit(const rt_object *o, const rt_ray *ray, double tmax)
+{
+    double sz, cz, u;
+    if (o->general) {
+        const rt_mat4 *m = &o->x.affine->inv;
+        sz = m->m[2][0] * ray->start.x + m->m[2][1] * ray->start.y + m->m[2][2] * ray->start.z +
+             m->m[2][3];
+        cz = m->m[2][0] * ray->dir.x + m->m[2][1] * ray->dir.y + m->m[2][2] * ray->dir.z;
+    } else {
+        sz = (ray->start.z - o->x.sim.t[2]) * o->x.sim.inv_s;
+        cz = ray->dir.z * o->x.sim.inv_s;
+    }
+    u = -sz / cz;
+    return u > 0 && u < tmax;
+}
+
 void rt__closest_test(const rt_object *o, const rt_ray *ray, rt__trace *tr, rt__closest *c)
 {
     if (o->kind == RT_SHAPE_BOOLEAN) {
@@ -574,9 +598,12 @@ void rt__closest_test(const rt_object *o, const rt_ray *ray, rt__trace *tr, rt__
         }
     } else if (o->kind == RT_SHAPE_PLANE) {
         /* a scene's floor meets every ray: its time alone, as for spheres */
-        rt_ray g = rt__object_generic_ray(o, ray);
+        rt_ray g;
         double t;
         tr->stats.shape_tests[RT_SHAPE_PLANE]++;
+        if (!plane_may_hit(o, ray, c->hit.t))
+            return;
+        g = rt__object_generic_ray(o, ray);
         if (rt__plane_time(&g, &t) && t < c->hit.t) {
             c->hit.t = t;
             c->hit.is_entering = g.dir.z < 0;
@@ -723,9 +750,12 @@ int rt__shadow_test(const rt_scene *s, const rt_object *o, const rt_ray *ray, rt
         return rt__shadow_roots(s, o, t[0], t[1], keep);
     } else if (o->kind == RT_SHAPE_PLANE) {
         /* a floor meets most feelers' lines: its time alone */
-        rt_ray g = rt__object_generic_ray(o, ray);
+        rt_ray g;
         double t;
         tr->stats.shape_tests[RT_SHAPE_PLANE]++;
+        if (!plane_may_hit(o, ray, 1.0))
+            return 0;
+        g = rt__object_generic_ray(o, ray);
         if (!rt__plane_time(&g, &t))
             return 0;
         return rt__shadow_roots(s, o, t, NAN, keep);
