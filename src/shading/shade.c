@@ -34,6 +34,7 @@ typedef struct surface {
     const rt_material *mat;
     rt_vec3 d, v;
     int flipped;        /* h.normal is the geometric normal reversed */
+    double spawn_d;     /* rt__spawn_offset of h: every ray it spawns */
     const rt_object *skip_out; /* what rays leaving toward v need not test */
 } surface;
 
@@ -76,20 +77,21 @@ static int surface_begin(const rt_scene *s, const rt_ray *ray, rt__closest *foun
     if (sf->flipped)
         sf->h.normal = rt_vec3_neg(sf->h.normal);
     sf->skip_out = self_skip(found, sf->flipped, 1);
+    sf->spawn_d = rt__spawn_offset(ray, &sf->h);
     return 1;
 }
 
 /* The feeler from the surface toward light L; 0 when L is behind the
  * surface (no diffuse, no specular, no feeler). */
-static int feeler_make(const rt_ray *ray, const surface *sf, const rt_light *L, rt_ray *feeler,
-                       rt_vec3 *sdir, double *lambert)
+static int feeler_make(const surface *sf, const rt_light *L, rt_ray *feeler, rt_vec3 *sdir,
+                       double *lambert)
 {
     rt_vec3 to_light = rt_vec3_sub(L->position, sf->h.point);
     *sdir = rt_vec3_normalize(to_light);
     *lambert = rt_vec3_dot(sf->h.normal, *sdir);
     if (!(*lambert > 0))
         return 0;
-    feeler->start = rt__spawn_origin(ray, &sf->h, to_light);
+    feeler->start = rt__spawn_origin_at(&sf->h, sf->spawn_d, to_light);
     feeler->dir = rt_vec3_sub(L->position, feeler->start);
     return 1;
 }
@@ -122,9 +124,8 @@ static void add_light_term(const surface *sf, rt_vec3 sdir, double lambert, rt_c
     add_light_term_phong(sf, lambert, phong, light, c);
 }
 
-/* The local illumination at the surface seen along `ray`. */
-static rt_color shade_local(const rt_scene *s, const rt_ray *ray, const surface *sf,
-                            rt__trace *tr)
+/* The local illumination at the surface. */
+static rt_color shade_local(const rt_scene *s, const surface *sf, rt__trace *tr)
 {
     rt_color c = unlit(s, sf->mat);
     size_t i;
@@ -134,7 +135,7 @@ static rt_color shade_local(const rt_scene *s, const rt_ray *ray, const surface 
         rt_vec3 sdir;
         double lambert;
         rt_ray feeler;
-        if (!feeler_make(ray, sf, L, &feeler, &sdir, &lambert))
+        if (!feeler_make(sf, L, &feeler, &sdir, &lambert))
             continue;
         tr->stats.shadow_rays++;
         /* every feeler leaves on the normal's side */
@@ -155,7 +156,7 @@ rt_color rt__trace_ray(const rt_scene *s, const rt_ray *ray, const rt__path *pat
 
 /* The local colour c at the surface plus what its reflected and refracted
  * rays bring. */
-static rt_color surface_end(const rt_scene *s, const rt_ray *ray, const surface *sf, rt_color c,
+static rt_color surface_end(const rt_scene *s, const surface *sf, rt_color c,
                             const rt__path *path, rt__trace *tr)
 {
     const rt_material *mat = sf->mat;
@@ -191,7 +192,7 @@ static rt_color surface_end(const rt_scene *s, const rt_ray *ray, const surface 
         if (max_channel(kr) * path->weight >= s->min_weight) {
             rt_ray r;
             r.dir = rt__reflect(sf->d, h->normal);
-            r.start = rt__spawn_origin(ray, h, r.dir);
+            r.start = rt__spawn_origin_at(h, sf->spawn_d, r.dir);
             next.weight = path->weight * max_channel(kr);
             next.ior_here = path->ior_here;
             next.ior_outside = path->ior_outside;
@@ -201,7 +202,7 @@ static rt_color surface_end(const rt_scene *s, const rt_ray *ray, const surface 
         if (max_channel(kt) * path->weight >= s->min_weight) {
             rt_ray r;
             r.dir = t_dir;
-            r.start = rt__spawn_origin(ray, h, r.dir);
+            r.start = rt__spawn_origin_at(h, sf->spawn_d, r.dir);
             next.weight = path->weight * max_channel(kt);
             rt__path_cross(path, entering, mat->ior, &next);
             tr->stats.refracted_rays++;
@@ -225,7 +226,7 @@ static rt_color trace(const rt_scene *s, const rt_ray *ray, const rt_object *ski
         return s->background;
     if (!surface_begin(s, ray, &found, &sf, &c))
         return c;
-    return surface_end(s, ray, &sf, shade_local(s, ray, &sf, tr), path, tr);
+    return surface_end(s, &sf, shade_local(s, &sf, tr), path, tr);
 }
 
 rt_color rt__shade(const rt_scene *s, const rt_ray *ray, rt__trace *tr)
@@ -355,6 +356,7 @@ static void surfaces_begin(const rt_scene *s, const rt_ray *rays, rt__closest *f
         u->flipped = rt_vec3_dot(N, v) < 0;
         u->h.normal = u->flipped ? rt_vec3_neg(N) : N;
         u->skip_out = self_skip(f, u->flipped, 1);
+        u->spawn_d = rt__spawn_offset(&rays[who[j]], &u->h);
     }
 }
 
@@ -403,7 +405,7 @@ void rt__shade_packet(const rt_scene *s, const rt_ray *rays, int n, int grid_w,
                 double lam = rt_vec3_dot(u->h.normal, sd);
                 if (!(lam > 0))
                     continue;
-                feeler[m].start = rt__spawn_origin(&rays[cand[j]], &u->h, t);
+                feeler[m].start = rt__spawn_origin_at(&u->h, u->spawn_d, t);
                 feeler[m].dir = rt_vec3_sub(L->position, feeler[m].start);
                 lambert[m] = lam;
                 /* the Blinn–Phong halfway vector sdir + v, normalized below */
@@ -432,7 +434,7 @@ void rt__shade_packet(const rt_scene *s, const rt_ray *rays, int n, int grid_w,
     }
     for (i = 0; i < n; i++)
         if (live[i])
-            out[i] = surface_end(s, &rays[i], &sf[i], out[i], &primary, tr);
+            out[i] = surface_end(s, &sf[i], out[i], &primary, tr);
 }
 
 rt_status rt_shade(const rt_scene *scene, const rt_ray *ray, rt_color *out)

@@ -49,8 +49,5 @@ double rt__spawn_offset(const rt_ray *ray, const rt_hitinfo *hit)
 
 rt_vec3 rt__spawn_origin(const rt_ray *ray, const rt_hitinfo *hit, rt_vec3 dir)
 {
-    double d = rt__spawn_offset(ray, hit);
-    if (rt_vec3_dot(dir, hit->normal) < 0)
-        d = -d;
-    return rt_vec3_add_scaled(hit->point, hit->normal, d);
+    return rt__spawn_origin_at(hit, rt__spawn_offset(ray, hit), dir);
 }
