@@ -45,13 +45,26 @@ RT_INTERNAL void rt__light_buffers_release(rt__light_buffers *lb, size_t light_c
 /* No cell: a zero, infinite or NaN direction. */
 #define RT_LIGHT_BUFFER_NO_CELL UINT32_MAX
 
+/* The cell within its face of the scaled face coordinates fu = u·m + RES/2,
+ * fv = v·m + RES/2 (finite: |u|, |v| <= the largest component, so both are
+ * within [0, RES] up to rounding). */
+static inline uint32_t rt__light_buffer_cell_at(double fu, double fv)
+{
+    int i = (int)fu, j = (int)fv;
+    if (i > RT_LIGHT_BUFFER_RES - 1) i = RT_LIGHT_BUFFER_RES - 1;
+    if (j > RT_LIGHT_BUFFER_RES - 1) j = RT_LIGHT_BUFFER_RES - 1;
+    if (i < 0) i = 0;
+    if (j < 0) j = 0;
+    return (uint32_t)(i * RT_LIGHT_BUFFER_RES + j);
+}
+
 /* The cell of direction d (from the light toward a point), or
  * RT_LIGHT_BUFFER_NO_CELL.  Face f of axis a = f / 2 (positive side for even
  * f) has coordinates u, v = the next two axes in cyclic order over |d_a|. */
 static inline uint32_t rt__light_buffer_cell(rt_vec3 d)
 {
     double ax = fabs(d.x), ay = fabs(d.y), az = fabs(d.z), m, u, v;
-    int face, i, j;
+    int face;
     if (!(ax <= DBL_MAX && ay <= DBL_MAX && az <= DBL_MAX))
         return RT_LIGHT_BUFFER_NO_CELL;
     if (ax >= ay && ax >= az) {
@@ -68,13 +81,8 @@ static inline uint32_t rt__light_buffer_cell(rt_vec3 d)
     if (!(m <= DBL_MAX))
         return RT_LIGHT_BUFFER_NO_CELL;     /* a subnormal direction: its
                                                scale overflows (0 · inf) */
-    /* |u|, |v| <= the largest component, so both are within [0, RES] */
-    i = (int)(u * m + 0.5 * RT_LIGHT_BUFFER_RES);
-    j = (int)(v * m + 0.5 * RT_LIGHT_BUFFER_RES);
-    if (i > RT_LIGHT_BUFFER_RES - 1) i = RT_LIGHT_BUFFER_RES - 1;
-    if (j > RT_LIGHT_BUFFER_RES - 1) j = RT_LIGHT_BUFFER_RES - 1;
-    if (i < 0) i = 0;
-    if (j < 0) j = 0;
-    return (uint32_t)((face * RT_LIGHT_BUFFER_RES + i) * RT_LIGHT_BUFFER_RES + j);
+    return (uint32_t)(face * RT_LIGHT_BUFFER_RES * RT_LIGHT_BUFFER_RES) +
+           rt__light_buffer_cell_at(u * m + 0.5 * RT_LIGHT_BUFFER_RES,
+                                    v * m + 0.5 * RT_LIGHT_BUFFER_RES);
 }
 #endif

@@ -3,6 +3,7 @@
 #include <stddef.h>
 #include <string.h>
 #include "scene/scene.h"
+#include "core/vector.h"
 #include "shapes/sphere.h"
 #include "shapes/plane.h"
 
@@ -781,14 +782,47 @@ int rt__scene_shadow(const rt_scene *s, const rt_ray *ray, rt__trace *tr, rt_col
     return rt__scene_shadow_skip(s, ray, NULL, tr, light);
 }
 
+/* The loose objects, then the objects of the feeler's cell of buffer lb
+ * (br: the feeler prepared for slab tests, read only when the cell lists
+ * any), for rt__scene_shadow_light.  A loose plane is dismissed inline when
+ * plane_may_hit proves it missed (the same verdict as rt__shadow_test). */
+static int shadow_cell(const rt_scene *s, const rt_ray *ray, const rt__light_buffer *lb,
+                       uint32_t cell, const rt__bvh_ray *br, const rt_object *skip,
+                       rt__trace *tr, rt_color *color)
+{
+    rt_color keep = rt_color_make(1, 1, 1);
+    uint32_t k, end;
+    size_t i;
+    for (i = 0; i < s->loose_count; i++) {
+        const rt_object *o = s->loose[i];
+        if (o == skip)
+            continue;
+        if (o->kind == RT_SHAPE_PLANE && o->casts_shadow && !plane_may_hit(o, ray, 1.0)) {
+            tr->stats.shape_tests[RT_SHAPE_PLANE]++;
+            continue;
+        }
+        if (rt__shadow_test(s, o, ray, tr, &keep))
+            return 1;
+    }
+    /* in increasing index: the order of the BVH's depth-first walk, so the
+     * filtered light is the same product */
+    for (k = lb->start[cell], end = lb->start[cell + 1]; k < end; k++) {
+        const rt_object *o = s->bvh_objects[lb->items[k]];
+        if (o == skip || rt__bvh_enter(&s->light_buffers.boxes[lb->items[k]], br, 1.0) == INFINITY)
+            continue;
+        if (rt__shadow_test(s, o, ray, tr, &keep))
+            return 1;
+    }
+    *color = rt_color_mul(*color, keep);
+    return 0;
+}
+
 int rt__scene_shadow_light(const rt_scene *s, const rt_ray *ray, size_t light,
                            const rt_object *skip, rt__trace *tr, rt_color *color)
 {
     const rt__light_buffer *lb;
-    rt_color keep = rt_color_make(1, 1, 1);
     rt__bvh_ray br;
-    uint32_t cell, k;
-    size_t i;
+    uint32_t cell;
     if (s->light_buffers.per_light == NULL)
         return rt__scene_shadow_skip(s, ray, skip, tr, color);
     /* the feeler ends at the light: its direction seen from there */
@@ -796,23 +830,113 @@ int rt__scene_shadow_light(const rt_scene *s, const rt_ray *ray, size_t light,
     if (cell == RT_LIGHT_BUFFER_NO_CELL)
         return rt__scene_shadow_skip(s, ray, skip, tr, color);
     lb = &s->light_buffers.per_light[light];
-    for (i = 0; i < s->loose_count; i++)
-        if (s->loose[i] != skip && rt__shadow_test(s, s->loose[i], ray, tr, &keep))
-            return 1;
-    /* in increasing index: the order of the BVH's depth-first walk, so the
-     * filtered light is the same product */
-    k = lb->start[cell];
-    if (k < lb->start[cell + 1])
+    if (lb->start[cell] < lb->start[cell + 1])
         rt__bvh_ray_init(&br, ray->start, ray->dir);    /* (3 divisions) */
-    for (; k < lb->start[cell + 1]; k++) {
-        const rt_object *o = s->bvh_objects[lb->items[k]];
-        if (o == skip || rt__bvh_enter(&s->light_buffers.boxes[lb->items[k]], &br, 1.0) == INFINITY)
-            continue;
-        if (rt__shadow_test(s, o, ray, tr, &keep))
-            return 1;
+    return shadow_cell(s, ray, lb, cell, &br, skip, tr, color);
+}
+
+/* For n feelers with directions d[0..2][i], the parts of
+ * rt__light_buffer_cell(−d) that vector loops do well, by its operations
+ * lane by lane (src/core/vector.h): base[i] = 256 · face (−1 for
+ * RT_LIGHT_BUFFER_NO_CELL) and the face coordinates' scaled values fu[i],
+ * fv[i] before truncation (rt__light_buffer_cell_at finishes); and inv[a][i],
+ * the reciprocals of rt__bvh_ray_init.  gcc 12 vectorizes only plain selects
+ * of doubles, and it moves an operation on a select's result into the arms
+ * (a division, an addition of a constant), after which it vectorizes
+ * nothing: hence the selects first, on loaded values, then the divisions,
+ * then the arithmetic.  The face's axis is picked by the scalar routine's
+ * tie rule as weights e0, e1, e2 (one of them 1: exact blends of the finite
+ * components).  Lanes without a cell compute garbage that no one reads (rt
+ * makes no promise about floating-point flags). */
+static RT_VECTOR_CLONES void feeler_lanes(int n, const double *restrict dx,
+                                          const double *restrict dy, const double *restrict dz,
+                                          double *restrict base, double *restrict fu,
+                                          double *restrict fv, double *restrict ix,
+                                          double *restrict iy, double *restrict iz)
+{
+    const double half = 0.5 * RT_LIGHT_BUFFER_RES;
+    double k[RT_PACKET_MAX], f0[RT_PACKET_MAX], f1[RT_PACKET_MAX], fs[RT_PACKET_MAX];
+    int i;
+    for (i = 0; i < n; i++) {
+        double x = -dx[i], y = -dy[i], z = -dz[i];
+        double ax = fabs(x), ay = fabs(y), az = fabs(z);
+        double m1 = ay >= az ? ay : az, m0 = ax >= az ? ax : m1;
+        double w1 = ay >= az ? y : z, w0 = ax >= az ? x : w1, w = ax >= ay ? w0 : w1;
+        double e0 = ax >= ay ? 1.0 : 0.0, e1 = ay >= az ? 1.0 : 0.0;
+        e0 = ax >= az ? e0 : 0.0;
+        f0[i] = e0;
+        f1[i] = e0 > 0 ? 0.0 : e1;
+        fs[i] = w > 0 ? 0.0 : 1.0;      /* the positive or negative face */
+        k[i] = ax >= ay ? m0 : m1;
+        ix[i] = ax >= DBL_MIN ? dx[i] : 1.0;
+        iy[i] = ay >= DBL_MIN ? dy[i] : 1.0;
+        iz[i] = az >= DBL_MIN ? dz[i] : 1.0;
     }
-    *color = rt_color_mul(*color, keep);
-    return 0;
+    for (i = 0; i < n; i++) {
+        k[i] = half / k[i];
+        ix[i] = 1.0 / ix[i];
+        iy[i] = 1.0 / iy[i];
+        iz[i] = 1.0 / iz[i];
+    }
+    for (i = 0; i < n; i++) {
+        double x = -dx[i], y = -dy[i], z = -dz[i];
+        double ax = fabs(x), ay = fabs(y), az = fabs(z);
+        double e0 = f0[i], e1 = f1[i], e2 = 1 - e0 - e1;
+        double m = e0 * ax + e1 * ay + e2 * az;
+        double u = e0 * y + e1 * z + e2 * x, v = e0 * z + e1 * x + e2 * y;
+        double face = 2 * (e1 + 2 * e2) + fs[i];
+        double ok = ax <= DBL_MAX ? 1.0 : 0.0;
+        ok = ay <= DBL_MAX ? ok : 0.0;
+        ok = az <= DBL_MAX ? ok : 0.0;
+        ok = m > 0 ? ok : 0.0;
+        ok = k[i] <= DBL_MAX ? ok : 0.0;
+        fu[i] = u * k[i] + half;
+        fv[i] = v * k[i] + half;
+        /* (a product, not a select: gcc would move the face's arithmetic
+         * into the select's arm) */
+        base[i] = face * (RT_LIGHT_BUFFER_RES * RT_LIGHT_BUFFER_RES) * ok + (ok - 1);
+    }
+    for (i = 0; i < n; i++) {
+        ix[i] = fabs(dx[i]) >= DBL_MIN ? ix[i] : copysign(INFINITY, dx[i]);
+        iy[i] = fabs(dy[i]) >= DBL_MIN ? iy[i] : copysign(INFINITY, dy[i]);
+        iz[i] = fabs(dz[i]) >= DBL_MIN ? iz[i] : copysign(INFINITY, dz[i]);
+    }
+}
+
+void rt__scene_shadow_light_packet(const rt_scene *s, const rt_ray *rays,
+                                   const double *const dir[3], const rt_object *const *skip,
+                                   int n, size_t light, rt__trace *tr, rt_color *color,
+                                   int *blocked)
+{
+    const rt__light_buffer *lb;
+    double inv[3][RT_PACKET_MAX], base[RT_PACKET_MAX], fu[RT_PACKET_MAX], fv[RT_PACKET_MAX];
+    int i, a;
+    if (s->light_buffers.per_light == NULL) {
+        for (i = 0; i < n; i++)
+            blocked[i] = rt__scene_shadow_skip(s, &rays[i], skip[i], tr, &color[i]);
+        return;
+    }
+    lb = &s->light_buffers.per_light[light];
+    feeler_lanes(n, dir[0], dir[1], dir[2], base, fu, fv, inv[0], inv[1], inv[2]);
+    for (i = 0; i < n; i++) {
+        rt__bvh_ray br;
+        uint32_t cell;
+        if (base[i] < 0) {
+            blocked[i] = rt__scene_shadow_skip(s, &rays[i], skip[i], tr, &color[i]);
+            continue;
+        }
+        cell = (uint32_t)base[i] + rt__light_buffer_cell_at(fu[i], fv[i]);
+        if (lb->start[cell] < lb->start[cell + 1]) {
+            /* rt__bvh_ray_init from the lanes */
+            br.o[0] = rays[i].start.x; br.o[1] = rays[i].start.y; br.o[2] = rays[i].start.z;
+            for (a = 0; a < 3; a++) {
+                br.inv[a] = inv[a][i];
+                br.near[a] = inv[a][i] < 0 ? 3 + a : a;
+                br.far[a] = inv[a][i] < 0 ? a : 3 + a;
+            }
+        }
+        blocked[i] = shadow_cell(s, &rays[i], lb, cell, &br, skip[i], tr, &color[i]);
+    }
 }
 
 int rt__scene_shadow_skip(const rt_scene *s, const rt_ray *ray, const rt_object *skip,

@@ -117,6 +117,15 @@ RT_INTERNAL int rt__scene_shadow(const rt_scene *s, const rt_ray *ray, rt__trace
  * scene has one, else the BVH.  Same result either way. */
 RT_INTERNAL int rt__scene_shadow_light(const rt_scene *s, const rt_ray *ray, size_t light,
                                        const rt_object *skip, rt__trace *tr, rt_color *color);
+/* rt__scene_shadow_light for n <= RT_PACKET_MAX feelers toward light
+ * number `light` at once (skip[i] for feeler i), dir[0..2][i] the
+ * components of rays[i].dir: blocked[i] its return value, color[i]
+ * filtered as it would filter, bit for bit.  The light-buffer cells and the
+ * slab-test reciprocals of all of them are formed in one vector loop. */
+RT_INTERNAL void rt__scene_shadow_light_packet(const rt_scene *s, const rt_ray *rays,
+                                               const double *const dir[3],
+                                               const rt_object *const *skip, int n, size_t light,
+                                               rt__trace *tr, rt_color *color, int *blocked);
 /* The same with the top-level object `skip` left out (NULL: none). */
 RT_INTERNAL int rt__scene_shadow_skip(const rt_scene *s, const rt_ray *ray,
                                       const rt_object *skip, rt__trace *tr,

@@ -381,7 +381,7 @@ void rt__shade_packet(const rt_scene *s, const rt_ray *rays, int n, int grid_w,
         rt_ray feeler[RT_PACKET_MAX];
         const rt_object *skip[RT_PACKET_MAX];
         rt_color light[RT_PACKET_MAX];
-        vec3s to, sdir, half;
+        vec3s to, sdir, half, fdir;
         double lambert[RT_PACKET_MAX];
         int who[RT_PACKET_MAX], cand[RT_PACKET_MAX], blocked[RT_PACKET_MAX], c = 0, m = 0, j;
         /* feeler_make for every live surface, the directions to the light
@@ -407,6 +407,9 @@ void rt__shade_packet(const rt_scene *s, const rt_ray *rays, int n, int grid_w,
                     continue;
                 feeler[m].start = rt__spawn_origin_at(&u->h, u->spawn_d, t);
                 feeler[m].dir = rt_vec3_sub(L->position, feeler[m].start);
+                fdir.x[m] = feeler[m].dir.x;
+                fdir.y[m] = feeler[m].dir.y;
+                fdir.z[m] = feeler[m].dir.z;
                 lambert[m] = lam;
                 /* the Blinn–Phong halfway vector sdir + v, normalized below */
                 half.x[m] = sd.x + u->v.x;
@@ -420,9 +423,10 @@ void rt__shade_packet(const rt_scene *s, const rt_ray *rays, int n, int grid_w,
         tr->stats.shadow_rays += (uint64_t)m;
         if (feeler_packets)
             shadow_groups(s, feeler, skip, sf, who, m, tr, light, blocked);
-        else            /* light buffers, or a tree too small for packets */
-            for (j = 0; j < m; j++)
-                blocked[j] = rt__scene_shadow_light(s, &feeler[j], l, skip[j], tr, &light[j]);
+        else {          /* light buffers, or a tree too small for packets */
+            const double *const fd[3] = {fdir.x, fdir.y, fdir.z};
+            rt__scene_shadow_light_packet(s, feeler, fd, skip, m, l, tr, light, blocked);
+        }
         normalize_all(&half, m);
         for (j = 0; j < m; j++)
             if (!blocked[j]) {
