@@ -1,5 +1,6 @@
 /* Boolean (CSG) objects: hit lists merged by inside/outside bookkeeping. */
 #include <float.h>
+#include <math.h>
 #include <stdint.h>
 #include <string.h>
 #include "scene/object.h"
@@ -148,73 +149,89 @@ static size_t merge(const rt_object *o, rt_hitinfo *h, size_t ia, size_t na, siz
     return m;
 }
 
+/* Room for `need` scratch hits: the test inline, the growth out of line. */
+static int reserve(rt__trace *tr, size_t need)
+{
+    return need <= tr->capacity || rt__trace_reserve(tr, need);
+}
+
+/* A leaf's hits for its generic ray g, written by the shape straight into
+ * the scratch at base (room is made for the most any shape gives) and
+ * completed there: the leaf, and the normal in the parent space. */
+static int collect_leaf(const rt_object *o, const rt_ray *g, rt__trace *tr, size_t base,
+                        int normals, size_t *first, size_t *count, int *inside)
+{
+    rt_hitinfo *h;
+    int n, i;
+    tr->stats.shape_tests[o->kind]++;
+    if (!reserve(tr, base + RT_MAX_SHAPE_HITS))
+        return 0;
+    h = &tr->hits[base];
+    n = rt__shape_hit(o, g, h);
+    for (i = 0; i < n; i++) {
+        h[i].object = o;
+        if (normals)
+            h[i].normal = rt__object_normal_out(o, h[i].normal);
+    }
+    *first = base;
+    *count = (size_t)n;
+    /* with no crossing the ray is wholly inside or outside: only the
+     * plane's half-space is unbounded enough to contain a whole ray */
+    *inside = n > 0 ? !h[0].is_entering : (o->kind == RT_SHAPE_PLANE && g->start.z < 0);
+    return 1;
+}
+
 int rt__object_collect(const rt_object *o, const rt_ray *ray, rt__trace *tr, size_t base,
                        int normals, size_t limit, size_t *first, size_t *count, int *inside)
 {
     rt_ray local = rt__object_generic_ray(o, ray);
+    rt__bvh_ray br;
+    const rt__csg *g;
     size_t fa, na, fb, nb, out;
-    int in_a, in_b;
-    if (o->kind != RT_SHAPE_BOOLEAN) {
-        rt_hitinfo tmp[RT_MAX_SHAPE_HITS];
-        int n, i;
-        tr->stats.shape_tests[o->kind]++;
-        n = rt__shape_hit(o, &local, tmp);
-        if (!rt__trace_reserve(tr, base + (size_t)n))
-            return 0;
-        for (i = 0; i < n; i++) {
-            /* field by field into place: changing tmp[i] and then copying
-             * it whole reloaded the fresh stores (a store-forwarding stall) */
-            rt_hitinfo *d = &tr->hits[base + (size_t)i];
-            d->t = tmp[i].t;
-            d->is_entering = tmp[i].is_entering;
-            d->surface = tmp[i].surface;
-            d->object = o;
-            if (normals)
-                d->normal = rt__object_normal_out(o, tmp[i].normal);
-        }
+    int in_a, in_b, meets_a, meets_b;
+    if (o->kind != RT_SHAPE_BOOLEAN)
+        return collect_leaf(o, &local, tr, base, normals, first, count, inside);
+    tr->stats.shape_tests[RT_SHAPE_BOOLEAN]++;
+    /* An operand whose box the ray (t >= 0) misses has no hits and the ray
+     * does not start inside it; the slab test is conservative, so this
+     * changes no result, only skips work. */
+    g = o->u.csg;
+    rt__bvh_ray_init(&br, local.start, local.dir);
+    meets_a = rt__bvh_enter(&g->box_a, &br, INFINITY) < INFINITY;
+    fa = fb = base;
+    na = nb = 0;
+    in_a = in_b = 0;
+    if (!meets_a && g->op != RT_CSG_UNION) {
         *first = base;
-        *count = (size_t)n;
-        /* with no crossing the ray is wholly inside or outside: only the
-         * plane's half-space is unbounded enough to contain a whole ray */
-        *inside = n > 0 ? !tmp[0].is_entering : (o->kind == RT_SHAPE_PLANE && local.start.z < 0);
+        *count = 0;              /* a ∩ b and a − b lie inside a */
+        *inside = 0;
         return 1;
     }
-    tr->stats.shape_tests[RT_SHAPE_BOOLEAN]++;
-    {
-        /* An operand whose box the ray (t >= 0) misses has no hits and the
-         * ray does not start inside it; the slab test is conservative, so
-         * this changes no result, only skips work. */
-        const rt__csg *g = o->u.csg;
-        rt__bvh_ray br;
-        int meets_a, meets_b;
-        rt__bvh_ray_init(&br, local.start, local.dir);
-        meets_a = rt__bvh_enter(&g->box_a, &br, INFINITY) < INFINITY;
-        fa = fb = base;
-        na = nb = 0;
-        in_a = in_b = 0;
-        if (!meets_a && g->op != RT_CSG_UNION) {
-            *first = base;
-            *count = 0;              /* a ∩ b and a − b lie inside a */
-            *inside = 0;
-            return 1;
-        }
-        meets_b = rt__bvh_enter(&g->box_b, &br, INFINITY) < INFINITY;
-        /* a's list where it lands, b's after it (the scratch a used beyond
-         * its list is free again), the merged list after b's */
-        /* an operand's whole list: every event can change the result */
-        if (meets_a &&
-            !rt__object_collect(g->a, &local, tr, base, normals, SIZE_MAX, &fa, &na, &in_a))
-            return 0;
-        fb = fa + na;
-        if (meets_b &&
-            !rt__object_collect(g->b, &local, tr, fb, normals, SIZE_MAX, &fb, &nb, &in_b))
-            return 0;
-        out = fb + nb;
-        if (!rt__trace_reserve(tr, out + na + nb))
-            return 0;
+    meets_b = rt__bvh_enter(&g->box_b, &br, INFINITY) < INFINITY;
+    /* a's list where it lands, b's after it (the scratch a used beyond
+     * its list is free again), the merged list after b's */
+    /* an operand's whole list: every event can change the result */
+    if (meets_a &&
+        !rt__object_collect(g->a, &local, tr, base, normals, SIZE_MAX, &fa, &na, &in_a))
+        return 0;
+    if (na == 0 && !in_a && g->op != RT_CSG_UNION) {
+        /* the ray never is in a, so never in a ∩ b or a − b: b cannot
+         * matter (the merge would give no hit, and not inside) */
+        *first = base;
+        *count = 0;
+        *inside = 0;
+        return 1;
     }
+    fb = fa + na;
+    if (meets_b &&
+        !rt__object_collect(g->b, &local, tr, fb, normals, SIZE_MAX, &fb, &nb, &in_b))
+        return 0;
+    out = fb + nb;
+    if (!reserve(tr, out + na + nb))
+        return 0;
     *first = out;
     *count = merge(o, tr->hits, fa, na, fb, nb, out, in_a, in_b, normals, limit);
-    *inside = combine(o->u.csg->op, in_a, in_b);
+    *inside = combine(g->op, in_a, in_b);
     return 1;
 }
+
