@@ -436,8 +436,10 @@ void rt__shade_packet(const rt_scene *s, const rt_ray *rays, int n, int grid_w,
                 add_light_term_phong(u, lambert[j], phong, light[j], &out[who[j]]);
             }
     }
+    /* (surface_end's first test inline: most surfaces spawn nothing, and a
+     * call that returns a colour goes through memory) */
     for (i = 0; i < n; i++)
-        if (live[i])
+        if (live[i] && !opaque_matte(sf[i].mat))
             out[i] = surface_end(s, &sf[i], out[i], &primary, tr);
 }
 
