@@ -903,13 +903,25 @@ static RT_VECTOR_CLONES void feeler_lanes(int n, const double *restrict dx,
     }
 }
 
+void rt__feeler_cells(int n, const double *const dir[3], uint32_t *cell,
+                      double inv[3][RT_PACKET_MAX])
+{
+    double base[RT_PACKET_MAX], fu[RT_PACKET_MAX], fv[RT_PACKET_MAX];
+    int i;
+    feeler_lanes(n, dir[0], dir[1], dir[2], base, fu, fv, inv[0], inv[1], inv[2]);
+    for (i = 0; i < n; i++)
+        cell[i] = base[i] < 0 ? RT_LIGHT_BUFFER_NO_CELL
+                              : (uint32_t)base[i] + rt__light_buffer_cell_at(fu[i], fv[i]);
+}
+
 void rt__scene_shadow_light_packet(const rt_scene *s, const rt_ray *rays,
                                    const double *const dir[3], const rt_object *const *skip,
                                    int n, size_t light, rt__trace *tr, rt_color *color,
                                    int *blocked)
 {
     const rt__light_buffer *lb;
-    double inv[3][RT_PACKET_MAX], base[RT_PACKET_MAX], fu[RT_PACKET_MAX], fv[RT_PACKET_MAX];
+    double inv[3][RT_PACKET_MAX];
+    uint32_t cell[RT_PACKET_MAX];
     int i, a;
     if (s->light_buffers.per_light == NULL) {
         for (i = 0; i < n; i++)
@@ -917,16 +929,15 @@ void rt__scene_shadow_light_packet(const rt_scene *s, const rt_ray *rays,
         return;
     }
     lb = &s->light_buffers.per_light[light];
-    feeler_lanes(n, dir[0], dir[1], dir[2], base, fu, fv, inv[0], inv[1], inv[2]);
+    rt__feeler_cells(n, dir, cell, inv);
     for (i = 0; i < n; i++) {
         rt__bvh_ray br;
-        uint32_t cell;
-        if (base[i] < 0) {
+        uint32_t c = cell[i];
+        if (c == RT_LIGHT_BUFFER_NO_CELL) {
             blocked[i] = rt__scene_shadow_skip(s, &rays[i], skip[i], tr, &color[i]);
             continue;
         }
-        cell = (uint32_t)base[i] + rt__light_buffer_cell_at(fu[i], fv[i]);
-        if (lb->start[cell] < lb->start[cell + 1]) {
+        if (lb->start[c] < lb->start[c + 1]) {
             /* rt__bvh_ray_init from the lanes */
             br.o[0] = rays[i].start.x; br.o[1] = rays[i].start.y; br.o[2] = rays[i].start.z;
             for (a = 0; a < 3; a++) {
@@ -935,7 +946,7 @@ void rt__scene_shadow_light_packet(const rt_scene *s, const rt_ray *rays,
                 br.far[a] = inv[a][i] < 0 ? a : 3 + a;
             }
         }
-        blocked[i] = shadow_cell(s, &rays[i], lb, cell, &br, skip[i], tr, &color[i]);
+        blocked[i] = shadow_cell(s, &rays[i], lb, c, &br, skip[i], tr, &color[i]);
     }
 }
 

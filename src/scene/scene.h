@@ -126,6 +126,11 @@ RT_INTERNAL void rt__scene_shadow_light_packet(const rt_scene *s, const rt_ray *
                                                const double *const dir[3],
                                                const rt_object *const *skip, int n, size_t light,
                                                rt__trace *tr, rt_color *color, int *blocked);
+/* For n <= RT_PACKET_MAX feeler directions dir[0..2][i] (pointing at the
+ * light): cell[i] = rt__light_buffer_cell(−dir), and inv[a][i] the
+ * reciprocals rt__bvh_ray_init would form, bit for bit, in vector loops. */
+RT_INTERNAL void rt__feeler_cells(int n, const double *const dir[3], uint32_t *cell,
+                                  double inv[3][RT_PACKET_MAX]);
 /* The same with the top-level object `skip` left out (NULL: none). */
 RT_INTERNAL int rt__scene_shadow_skip(const rt_scene *s, const rt_ray *ray,
                                       const rt_object *skip, rt__trace *tr,
