@@ -3,6 +3,8 @@
 #include "test_util.h"
 #include "rt/scene.h"
 #include "scene/object.h"
+#include "scene/scene.h"
+#include "shapes/plane.h"
 
 static rt_object *sphere_at(double x, double y, double z, double radius)
 {
@@ -300,6 +302,103 @@ static void scene_build_threads_are_checked(void **state)
     rt_scene_destroy(s);
 }
 
+static uint64_t plane_rng = 7;
+static double plane_uniform(double lo, double hi)
+{
+    plane_rng = plane_rng * 6364136223846793005ULL + 1442695040888963407ULL;
+    return lo + (hi - lo) * ((double)(plane_rng >> 11) / 9007199254740992.0);
+}
+
+/* A loose plane's feeler and closest-hit tests decide from the generic z
+ * components first (plane_may_hit in scene.c): the verdicts and times must
+ * be those of the whole generic ray and rt__plane_time, over rotated and
+ * similarity planes, CTMs that shrink by 1e-300 (the generic x and y then
+ * overflow, which rt__plane_time refuses), rays parallel to the plane,
+ * starting on it, and non-finite ones. */
+static void loose_plane_tests_match_the_whole_generic_ray(void **state)
+{
+    int k, hits = 0, feelers_blocked = 0, refused = 0;
+    (void)state;
+    for (k = 0; k < 4000; k++) {
+        rt_scene *s = NULL;
+        rt_object *p = NULL;
+        rt_mat4 m;
+        rt__trace tr;
+        int j;
+        double scale = k % 7 == 3 ? 1e-300 : plane_uniform(0.01, 10);
+        if (k % 2 == 0) {
+            rt_mat4 r = rt_mat4_rotate(rt_vec3_make(plane_uniform(-1, 1), plane_uniform(-1, 1),
+                                                    plane_uniform(-1, 1)), plane_uniform(0, 3));
+            rt_mat4 t = rt_mat4_translate(rt_vec3_make(plane_uniform(-5, 5), plane_uniform(-5, 5),
+                                                       plane_uniform(-5, 5)));
+            rt_mat4 sc = rt_mat4_scale(rt_vec3_make(scale, scale * 2, scale));
+            rt_mat4 tr_ = rt_mat4_mul(&t, &r);
+            m = rt_mat4_mul(&tr_, &sc);
+        } else {
+            rt_mat4 t = rt_mat4_translate(rt_vec3_make(0, 0, k % 4 == 1 ? 0 : plane_uniform(-5, 5)));
+            rt_mat4 sc = rt_mat4_scale(rt_vec3_make(scale, scale, scale));
+            m = rt_mat4_mul(&t, &sc);
+        }
+        assert_int_equal(rt_scene_create(&s), RT_OK);
+        assert_int_equal(rt_object_create_plane(&p), RT_OK);
+        assert_int_equal(rt_object_set_transform(p, &m), RT_OK);
+        assert_int_equal(rt_scene_add_object(s, p), RT_OK);
+        assert_int_equal(rt_scene_commit(s), RT_OK);
+        rt__trace_init(&tr);
+        for (j = 0; j < 8; j++) {
+            rt_vec3 q = rt_vec3_make(plane_uniform(-9, 9), plane_uniform(-9, 9), plane_uniform(-9, 9));
+            rt_vec3 d = rt_vec3_make(plane_uniform(-9, 9), plane_uniform(-9, 9), plane_uniform(-9, 9));
+            rt_ray ray, g;
+            rt__closest c;
+            rt_color keep = rt_color_make(1, 1, 1);
+            double t, tmax = j % 3 == 0 ? INFINITY : plane_uniform(0, 20);
+            int want, got;
+            if (j == 1)
+                d.z = 0;                                  /* parallel in a similarity */
+            if (j == 2 && k % 2 == 1)
+                q.z = m.m[2][3];                          /* on the plane */
+            if (j == 3 && k % 5 == 0)
+                d.x = k % 10 == 0 ? INFINITY : NAN;
+            if (j == 4)                                   /* huge: x, y overflow */
+                q = rt_vec3_make(1e300, -1e300, q.z);
+            if (j >= 5) {       /* ending on the plane: t within rounding of 1 */
+                rt_vec3 e = rt_mat4_transform_point(&m, rt_vec3_make(plane_uniform(-2, 2),
+                                                                     plane_uniform(-2, 2), 0));
+                d = rt_vec3_sub(e, q);
+                tmax = 1;
+            }
+            ray = rt_ray_make(q, d);
+            g = rt__object_generic_ray(p, &ray);
+            want = rt__plane_time(&g, &t);
+            refused += !want && isfinite(-g.start.z / g.dir.z) && -g.start.z / g.dir.z > 0;
+            /* the feeler: blocked when 0 < t < 1 (an opaque scene) */
+            got = rt__shadow_test(s, p, &ray, &tr, &keep);
+            assert_int_equal(got, want && t < 1);
+            feelers_blocked += got;
+            /* the closest hit below tmax */
+            c.hit.t = tmax;
+            c.object = NULL;
+            c.is_boolean = 0;
+            rt__closest_test(p, &ray, &tr, &c);
+            if (want && t < tmax) {
+                assert_ptr_equal(c.object, p);
+                assert_true(memcmp(&c.hit.t, &t, sizeof t) == 0);
+                hits++;
+            } else {
+                assert_null(c.object);
+            }
+        }
+        rt__trace_release(&tr);
+        rt_scene_destroy(s);
+    }
+    /* hits, blocked feelers and z-only times that rt__plane_time refuses
+     * (non-finite or overflowing x, y) all occurred (11 406, 5784 and 327
+     * when written) */
+    assert_true(hits > 5000);
+    assert_true(feelers_blocked > 2500);
+    assert_true(refused > 150);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -314,6 +413,7 @@ int main(void)
         cmocka_unit_test(scene_commit_merges_by_coefficient),
         cmocka_unit_test(scene_build_threads_give_the_same_answers),
         cmocka_unit_test(scene_build_threads_are_checked),
+        cmocka_unit_test(loose_plane_tests_match_the_whole_generic_ray),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
