@@ -365,6 +365,7 @@ static void loose_plane_tests_match_the_whole_generic_ray(void **state)
                 rt_vec3 e = rt_mat4_transform_point(&m, rt_vec3_make(plane_uniform(-2, 2),
                                                                      plane_uniform(-2, 2), 0));
                 d = rt_vec3_sub(e, q);
+                d = rt_vec3_scale(d, 1 + floor(plane_uniform(-4, 5)) * DBL_EPSILON);
                 tmax = 1;
             }
             ray = rt_ray_make(q, d);
