@@ -324,6 +324,72 @@ static void csg_deep_nesting_grows_the_hit_list(void **state)
     rt_object_destroy(o);
 }
 
+/* A half-space z < 1 (a plane moved up by 1): an operand that a ray can be
+ * in without ever crossing it. */
+static rt_object *half_space_below_1(void)
+{
+    rt_object *o = NULL;
+    rt_mat4 up = rt_mat4_translate(rt_vec3_make(0, 0, 1));
+    assert_int_equal(rt_object_create_plane(&o), RT_OK);
+    assert_int_equal(rt_object_set_transform(o, &up), RT_OK);
+    return o;
+}
+
+/* An intersection or difference skips its second operand when the ray is
+ * never in the first (no hit, not starting inside): only then. */
+static void csg_second_operand_skipped_only_when_it_cannot_matter(void **state)
+{
+    rt_intersection l;
+    rt_object *o;
+    int op;
+    (void)state;
+    rt_intersection_init(&l);
+    for (op = 0; op < 3; op++) {
+        /* the first operand missed: a union still has the second's hits */
+        o = csg((rt_csg_op)op, sphere(0, 10, 0, 1), sphere(0, 0, 0, 1));
+        hits_along_x(o, 0, &l);
+        if (op == RT_CSG_UNION) {
+            assert_int_equal(l.count, 2);
+            assert_ulps(l.hits[0].t, 4.0, 1);
+            assert_ulps(l.hits[1].t, 6.0, 1);
+        } else {
+            assert_int_equal(l.count, 0);
+        }
+        rt_object_destroy(o);
+    }
+    /* a first operand the ray is in all along, with no crossing: the
+     * second decides */
+    o = csg(RT_CSG_INTERSECTION, half_space_below_1(), sphere(0, 0, 0, 1));
+    hits_along_x(o, 0, &l);
+    assert_int_equal(l.count, 2);
+    assert_ulps(l.hits[0].t, 4.0, 1);
+    assert_true(l.hits[0].is_entering);
+    assert_ulps(l.hits[1].t, 6.0, 1);
+    rt_object_destroy(o);
+    o = csg(RT_CSG_DIFFERENCE, half_space_below_1(), sphere(0, 0, 0, 1));
+    hits_along_x(o, 0, &l);
+    assert_int_equal(l.count, 2);
+    assert_ulps(l.hits[0].t, 4.0, 1);
+    assert_false(l.hits[0].is_entering);
+    assert_ulps(l.hits[1].t, 6.0, 1);
+    assert_true(l.hits[1].is_entering);
+    rt_object_destroy(o);
+    /* the same one level down: (half-space ∩ big sphere) − small sphere,
+     * the ray starting inside the intersection and meeting only the small
+     * sphere */
+    o = csg(RT_CSG_DIFFERENCE,
+            csg(RT_CSG_INTERSECTION, half_space_below_1(), sphere(0, 0, 0, 100)),
+            sphere(0, 0, 0, 1));
+    hits_along_x(o, 0, &l);
+    assert_int_equal(l.count, 3);
+    assert_ulps(l.hits[0].t, 4.0, 1);
+    assert_false(l.hits[0].is_entering);
+    assert_ulps(l.hits[1].t, 6.0, 1);
+    assert_ulps(l.hits[2].t, 105.0, 1);
+    rt_object_destroy(o);
+    rt_intersection_release(&l);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -339,6 +405,7 @@ int main(void)
         cmocka_unit_test(csg_bad_operands_are_refused_and_left_with_the_caller),
         cmocka_unit_test(csg_bounds_follow_the_operator),
         cmocka_unit_test(csg_deep_nesting_grows_the_hit_list),
+        cmocka_unit_test(csg_second_operand_skipped_only_when_it_cannot_matter),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
