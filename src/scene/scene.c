@@ -826,17 +826,29 @@ int rt__scene_shadow(const rt_scene *s, const rt_ray *ray, rt__trace *tr, rt_col
     return rt__scene_shadow_skip(s, ray, NULL, tr, light);
 }
 
-/* The loose objects, then the objects of the feeler's cell of buffer lb
- * (br: the feeler prepared for slab tests, read only when the cell lists
- * any), for rt__scene_shadow_light.  A loose plane is dismissed inline when
- * plane_may_hit proves it missed (the same verdict as rt__shadow_test). */
-static int shadow_cell(const rt_scene *s, const rt_ray *ray, const rt__light_buffer *lb,
-                       uint32_t cell, const rt__bvh_ray *br, const rt_object *skip,
-                       rt__trace *tr, rt_color *color)
+/* The loose objects, then the objects of the feeler's cell of buffer lb,
+ * for rt__scene_shadow_light.  The slab set-up is made only when the cell
+ * lists any object: from `inv` (inv[0], inv[RT_PACKET_MAX],
+ * inv[2 * RT_PACKET_MAX]: a lane of rt__feeler_cells) or, when NULL, by
+ * rt__bvh_ray_init.  A loose plane is dismissed inline when plane_may_hit
+ * proves it missed (the same verdict as rt__shadow_test).  Inlined into both
+ * callers: called per feeler, its register saves and restores were a fifth
+ * of its cost. */
+#if defined(__GNUC__)
+#  define RT_SCENE_INLINE __attribute__((always_inline)) inline
+#else
+#  define RT_SCENE_INLINE inline
+#endif
+static RT_SCENE_INLINE int shadow_cell(const rt_scene *s, const rt_ray *ray,
+                                       const rt__light_buffer *lb, uint32_t cell,
+                                       const double *inv, const rt_object *skip,
+                                       rt__trace *tr, rt_color *color)
 {
     rt_color keep = rt_color_make(1, 1, 1);
-    uint32_t k, end;
+    rt__bvh_ray br;
+    uint32_t k = lb->start[cell], end = lb->start[cell + 1];
     size_t i;
+    int a;
     for (i = 0; i < s->loose_count; i++) {
         const rt_object *o = s->loose[i];
         if (o == skip)
@@ -848,11 +860,25 @@ static int shadow_cell(const rt_scene *s, const rt_ray *ray, const rt__light_buf
         if (rt__shadow_test(s, o, ray, tr, &keep))
             return 1;
     }
+    if (k == end) {
+        *color = rt_color_mul(*color, keep);
+        return 0;
+    }
+    if (inv == NULL) {
+        rt__bvh_ray_init(&br, ray->start, ray->dir);    /* (3 divisions) */
+    } else {
+        br.o[0] = ray->start.x; br.o[1] = ray->start.y; br.o[2] = ray->start.z;
+        for (a = 0; a < 3; a++) {
+            br.inv[a] = inv[a * RT_PACKET_MAX];
+            br.near[a] = br.inv[a] < 0 ? 3 + a : a;
+            br.far[a] = br.inv[a] < 0 ? a : 3 + a;
+        }
+    }
     /* in increasing index: the order of the BVH's depth-first walk, so the
      * filtered light is the same product */
-    for (k = lb->start[cell], end = lb->start[cell + 1]; k < end; k++) {
+    for (; k < end; k++) {
         const rt_object *o = s->bvh_objects[lb->items[k]];
-        if (o == skip || rt__bvh_enter(&s->light_buffers.boxes[lb->items[k]], br, 1.0) == INFINITY)
+        if (o == skip || rt__bvh_enter(&s->light_buffers.boxes[lb->items[k]], &br, 1.0) == INFINITY)
             continue;
         if (rt__shadow_test(s, o, ray, tr, &keep))
             return 1;
@@ -864,8 +890,6 @@ static int shadow_cell(const rt_scene *s, const rt_ray *ray, const rt__light_buf
 int rt__scene_shadow_light(const rt_scene *s, const rt_ray *ray, size_t light,
                            const rt_object *skip, rt__trace *tr, rt_color *color)
 {
-    const rt__light_buffer *lb;
-    rt__bvh_ray br;
     uint32_t cell;
     if (s->light_buffers.per_light == NULL)
         return rt__scene_shadow_skip(s, ray, skip, tr, color);
@@ -873,10 +897,7 @@ int rt__scene_shadow_light(const rt_scene *s, const rt_ray *ray, size_t light,
     cell = rt__light_buffer_cell(rt_vec3_neg(ray->dir));
     if (cell == RT_LIGHT_BUFFER_NO_CELL)
         return rt__scene_shadow_skip(s, ray, skip, tr, color);
-    lb = &s->light_buffers.per_light[light];
-    if (lb->start[cell] < lb->start[cell + 1])
-        rt__bvh_ray_init(&br, ray->start, ray->dir);    /* (3 divisions) */
-    return shadow_cell(s, ray, lb, cell, &br, skip, tr, color);
+    return shadow_cell(s, ray, &s->light_buffers.per_light[light], cell, NULL, skip, tr, color);
 }
 
 /* For n feelers with directions d[0..2][i], the parts of
@@ -966,7 +987,7 @@ void rt__scene_shadow_light_packet(const rt_scene *s, const rt_ray *rays,
     const rt__light_buffer *lb;
     double inv[3][RT_PACKET_MAX];
     uint32_t cell[RT_PACKET_MAX];
-    int i, a;
+    int i;
     if (s->light_buffers.per_light == NULL) {
         for (i = 0; i < n; i++)
             blocked[i] = rt__scene_shadow_skip(s, &rays[i], skip[i], tr, &color[i]);
@@ -974,24 +995,11 @@ void rt__scene_shadow_light_packet(const rt_scene *s, const rt_ray *rays,
     }
     lb = &s->light_buffers.per_light[light];
     rt__feeler_cells(n, dir, cell, inv);
-    for (i = 0; i < n; i++) {
-        rt__bvh_ray br;
-        uint32_t c = cell[i];
-        if (c == RT_LIGHT_BUFFER_NO_CELL) {
-            blocked[i] = rt__scene_shadow_skip(s, &rays[i], skip[i], tr, &color[i]);
-            continue;
-        }
-        if (lb->start[c] < lb->start[c + 1]) {
-            /* rt__bvh_ray_init from the lanes */
-            br.o[0] = rays[i].start.x; br.o[1] = rays[i].start.y; br.o[2] = rays[i].start.z;
-            for (a = 0; a < 3; a++) {
-                br.inv[a] = inv[a][i];
-                br.near[a] = inv[a][i] < 0 ? 3 + a : a;
-                br.far[a] = inv[a][i] < 0 ? a : 3 + a;
-            }
-        }
-        blocked[i] = shadow_cell(s, &rays[i], lb, c, &br, skip[i], tr, &color[i]);
-    }
+    for (i = 0; i < n; i++)
+        blocked[i] = cell[i] == RT_LIGHT_BUFFER_NO_CELL
+                         ? rt__scene_shadow_skip(s, &rays[i], skip[i], tr, &color[i])
+                         : shadow_cell(s, &rays[i], lb, cell[i], &inv[0][i], skip[i], tr,
+                                       &color[i]);
 }
 
 int rt__scene_shadow_skip(const rt_scene *s, const rt_ray *ray, const rt_object *skip,
