@@ -1,6 +1,5 @@
 /* Boolean (CSG) objects: hit lists merged by inside/outside bookkeeping. */
 #include <float.h>
-#include <math.h>
 #include <stdint.h>
 #include <string.h>
 #include "scene/object.h"
@@ -157,7 +156,8 @@ static int reserve(rt__trace *tr, size_t need)
 
 /* A leaf's hits for its generic ray g, written by the shape straight into
  * the scratch at base (room is made for the most any shape gives) and
- * completed there: the leaf, and the normal in the parent space. */
+ * completed there: the leaf, and the normal in the parent space (no
+ * local array copied into place). */
 static int collect_leaf(const rt_object *o, const rt_ray *g, rt__trace *tr, size_t base,
                         int normals, size_t *first, size_t *count, int *inside)
 {
@@ -215,7 +215,7 @@ int rt__object_collect(const rt_object *o, const rt_ray *ray, rt__trace *tr, siz
         !rt__object_collect(g->a, &local, tr, base, normals, SIZE_MAX, &fa, &na, &in_a))
         return 0;
     if (na == 0 && !in_a && g->op != RT_CSG_UNION) {
-        /* the ray never is in a, so never in a ∩ b or a − b: b cannot
+        /* the ray is never in a, so never in a ∩ b or a − b: b cannot
          * matter (the merge would give no hit, and not inside) */
         *first = base;
         *count = 0;
@@ -234,4 +234,3 @@ int rt__object_collect(const rt_object *o, const rt_ray *ray, rt__trace *tr, siz
     *inside = combine(g->op, in_a, in_b);
     return 1;
 }
-

@@ -550,8 +550,8 @@ typedef rt__closest closest;
  * time or no hit (it also refuses non-finite x and y components, and
  * cz = 0), so a time outside (0, tmax), or NaN, is no hit either way; only
  * inside it does the full test decide.  Exact, no tolerance: a feeler or
- * ray that leaves the floor's side of the light is dismissed for two dot
- * products instead of the whole generic ray. */
+ * ray that does not cross the floor is dismissed for two dot products and
+ * a division instead of the whole generic ray. */
 static int plane_may_hit(const rt_object *o, const rt_ray *ray, double tmax)
 {
     double sz, cz, u;
@@ -902,7 +902,7 @@ int rt__scene_shadow_light(const rt_scene *s, const rt_ray *ray, size_t light,
 
 /* For n feelers with directions d[0..2][i], the parts of
  * rt__light_buffer_cell(−d) that vector loops do well, by its operations
- * lane by lane (src/core/vector.h): base[i] = 256 · face (−1 for
+ * lane by lane (src/core/vector.h): base[i] = RES² · face (−1 for
  * RT_LIGHT_BUFFER_NO_CELL) and the face coordinates' scaled values fu[i],
  * fv[i] before truncation (rt__light_buffer_cell_at finishes); and inv[a][i],
  * the reciprocals of rt__bvh_ray_init.  gcc 12 vectorizes only plain selects

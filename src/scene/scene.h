@@ -121,7 +121,8 @@ RT_INTERNAL int rt__scene_shadow_light(const rt_scene *s, const rt_ray *ray, siz
  * number `light` at once (skip[i] for feeler i), dir[0..2][i] the
  * components of rays[i].dir: blocked[i] its return value, color[i]
  * filtered as it would filter, bit for bit.  The light-buffer cells and the
- * slab-test reciprocals of all of them are formed in one vector loop. */
+ * slab-test reciprocals of all of them are formed in vector loops
+ * (rt__feeler_cells); each feeler then walks its cell. */
 RT_INTERNAL void rt__scene_shadow_light_packet(const rt_scene *s, const rt_ray *rays,
                                                const double *const dir[3],
                                                const rt_object *const *skip, int n, size_t light,
