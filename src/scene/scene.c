@@ -3,6 +3,10 @@
 #include <stddef.h>
 #include <string.h>
 #include "scene/scene.h"
+#include "core/vector.h"
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 #include "shapes/sphere.h"
 #include "shapes/plane.h"
 
@@ -540,6 +544,30 @@ size_t rt_scene_light_count(const rt_scene *scene) { return scene ? scene->light
 /* The running closest hit of a query (hit.t = +inf while nothing is hit). */
 typedef rt__closest closest;
 
+/* Whether plane o may be met by `ray` at a time in (0, tmax): that time from
+ * the generic ray's z components alone, formed by the very operations of
+ * rt__object_generic_ray and rt__plane_time.  rt__plane_time gives this
+ * time or no hit (it also refuses non-finite x and y components, and
+ * cz = 0), so a time outside (0, tmax), or NaN, is no hit either way; only
+ * inside it does the full test decide.  Exact, no tolerance: a feeler or
+ * ray that does not cross the floor is dismissed for two dot products and
+ * a division instead of the whole generic ray. */
+static int plane_may_hit(const rt_object *o, const rt_ray *ray, double tmax)
+{
+    double sz, cz, u;
+    if (o->general) {
+        const rt_mat4 *m = &o->x.affine->inv;
+        sz = m->m[2][0] * ray->start.x + m->m[2][1] * ray->start.y + m->m[2][2] * ray->start.z +
+             m->m[2][3];
+        cz = m->m[2][0] * ray->dir.x + m->m[2][1] * ray->dir.y + m->m[2][2] * ray->dir.z;
+    } else {
+        sz = (ray->start.z - o->x.sim.t[2]) * o->x.sim.inv_s;
+        cz = ray->dir.z * o->x.sim.inv_s;
+    }
+    u = -sz / cz;
+    return u > 0 && u < tmax;
+}
+
 void rt__closest_test(const rt_object *o, const rt_ray *ray, rt__trace *tr, rt__closest *c)
 {
     if (o->kind == RT_SHAPE_BOOLEAN) {
@@ -574,9 +602,12 @@ void rt__closest_test(const rt_object *o, const rt_ray *ray, rt__trace *tr, rt__
         }
     } else if (o->kind == RT_SHAPE_PLANE) {
         /* a scene's floor meets every ray: its time alone, as for spheres */
-        rt_ray g = rt__object_generic_ray(o, ray);
+        rt_ray g;
         double t;
         tr->stats.shape_tests[RT_SHAPE_PLANE]++;
+        if (!plane_may_hit(o, ray, c->hit.t))
+            return;
+        g = rt__object_generic_ray(o, ray);
         if (rt__plane_time(&g, &t) && t < c->hit.t) {
             c->hit.t = t;
             c->hit.is_entering = g.dir.z < 0;
@@ -598,6 +629,46 @@ void rt__closest_test(const rt_object *o, const rt_ray *ray, rt__trace *tr, rt__
     }
 }
 
+
+/* rt__bvh_enter of the two children l, r of an inner node for one ray, into
+ * t[0], t[1]: the same operations side by side.  With SSE2 (every x86-64)
+ * the lanes are one register's two doubles, and max/min are MAXPD/MINPD,
+ * which return their second operand unless the first is greater (less),
+ * as rt__bvh_enter's comparisons do (NaN included); the floats widen
+ * exactly.  (packet_enter2 in packet.c does the same for packets.) */
+#if defined(__SSE2__)
+static inline void bvh_enter2(const rt__bvh_node *l, const rt__bvh_node *r,
+                              const rt__bvh_ray *br, double tmax, double t[2])
+{
+    const __m128d slack = _mm_set1_pd(RT_BVH_SLAB_SLACK);
+    const float *fl = l->lo, *fr = r->lo;   /* lo then hi, as in rt__bvh_enter */
+    __m128d t0 = _mm_setzero_pd(), t1 = _mm_set1_pd(tmax);
+    int a;
+    for (a = 0; a < 3; a++) {
+        const __m128d o = _mm_set1_pd(br->o[a]), inv = _mm_set1_pd(br->inv[a]);
+        __m128d fn = _mm_cvtps_pd(_mm_unpacklo_ps(_mm_load_ss(&fl[br->near[a]]),
+                                                  _mm_load_ss(&fr[br->near[a]])));
+        __m128d ff = _mm_cvtps_pd(_mm_unpacklo_ps(_mm_load_ss(&fl[br->far[a]]),
+                                                  _mm_load_ss(&fr[br->far[a]])));
+        __m128d tn = _mm_mul_pd(_mm_sub_pd(fn, o), inv);
+        __m128d tf = _mm_mul_pd(_mm_mul_pd(_mm_sub_pd(ff, o), inv), slack);
+        t0 = _mm_max_pd(tn, t0);
+        t1 = _mm_min_pd(tf, t1);
+    }
+    {
+        __m128d met = _mm_cmple_pd(t0, t1);   /* t0 <= t1 ? t0 : inf */
+        _mm_storeu_pd(t, _mm_or_pd(_mm_and_pd(met, t0),
+                                   _mm_andnot_pd(met, _mm_set1_pd(INFINITY))));
+    }
+}
+#else
+static inline void bvh_enter2(const rt__bvh_node *l, const rt__bvh_node *r,
+                              const rt__bvh_ray *br, double tmax, double t[2])
+{
+    t[0] = rt__bvh_enter(l, br, tmax);
+    t[1] = rt__bvh_enter(r, br, tmax);
+}
+#endif
 
 int rt__scene_closest_deferred(const rt_scene *s, const rt_ray *ray, rt__closest *out,
                                rt__trace *tr)
@@ -632,10 +703,11 @@ int rt__scene_closest_skip(const rt_scene *s, const rt_ray *ray, const rt_object
                     for (k = 0; k < n->count; k++)
                         if (s->bvh_objects[n->index + k] != skip)
                             rt__closest_test(s->bvh_objects[n->index + k], ray, tr, &c);
-                } else if (rt__bvh_descend(node + 1, rt__bvh_enter(&nodes[node + 1], &br, c.hit.t),
-                                           n->index, rt__bvh_enter(&nodes[n->index], &br, c.hit.t),
-                                           stack, &sp, &node)) {
-                    continue;
+                } else {
+                    double tc[2];
+                    bvh_enter2(&nodes[node + 1], &nodes[n->index], &br, c.hit.t, tc);
+                    if (rt__bvh_descend(node + 1, tc[0], n->index, tc[1], stack, &sp, &node))
+                        continue;
                 }
                 if (!rt__bvh_pop(stack, &sp, c.hit.t, &node))
                     break;
@@ -723,9 +795,12 @@ int rt__shadow_test(const rt_scene *s, const rt_object *o, const rt_ray *ray, rt
         return rt__shadow_roots(s, o, t[0], t[1], keep);
     } else if (o->kind == RT_SHAPE_PLANE) {
         /* a floor meets most feelers' lines: its time alone */
-        rt_ray g = rt__object_generic_ray(o, ray);
+        rt_ray g;
         double t;
         tr->stats.shape_tests[RT_SHAPE_PLANE]++;
+        if (!plane_may_hit(o, ray, 1.0))
+            return 0;
+        g = rt__object_generic_ray(o, ray);
         if (!rt__plane_time(&g, &t))
             return 0;
         return rt__shadow_roots(s, o, t, NAN, keep);
@@ -751,30 +826,57 @@ int rt__scene_shadow(const rt_scene *s, const rt_ray *ray, rt__trace *tr, rt_col
     return rt__scene_shadow_skip(s, ray, NULL, tr, light);
 }
 
-int rt__scene_shadow_light(const rt_scene *s, const rt_ray *ray, size_t light,
-                           const rt_object *skip, rt__trace *tr, rt_color *color)
+/* The loose objects, then the objects of the feeler's cell of buffer lb,
+ * for rt__scene_shadow_light.  The slab set-up is made only when the cell
+ * lists any object: from `inv` (inv[0], inv[RT_PACKET_MAX],
+ * inv[2 * RT_PACKET_MAX]: a lane of rt__feeler_cells) or, when NULL, by
+ * rt__bvh_ray_init.  A loose plane is dismissed inline when plane_may_hit
+ * proves it missed (the same verdict as rt__shadow_test).  Inlined into both
+ * callers: called per feeler, its register saves and restores were a fifth
+ * of its cost. */
+#if defined(__GNUC__)
+#  define RT_SCENE_INLINE __attribute__((always_inline)) inline
+#else
+#  define RT_SCENE_INLINE inline
+#endif
+static RT_SCENE_INLINE int shadow_cell(const rt_scene *s, const rt_ray *ray,
+                                       const rt__light_buffer *lb, uint32_t cell,
+                                       const double *inv, const rt_object *skip,
+                                       rt__trace *tr, rt_color *color)
 {
-    const rt__light_buffer *lb;
     rt_color keep = rt_color_make(1, 1, 1);
     rt__bvh_ray br;
-    uint32_t cell, k;
+    uint32_t k = lb->start[cell], end = lb->start[cell + 1];
     size_t i;
-    if (s->light_buffers.per_light == NULL)
-        return rt__scene_shadow_skip(s, ray, skip, tr, color);
-    /* the feeler ends at the light: its direction seen from there */
-    cell = rt__light_buffer_cell(rt_vec3_neg(ray->dir));
-    if (cell == RT_LIGHT_BUFFER_NO_CELL)
-        return rt__scene_shadow_skip(s, ray, skip, tr, color);
-    lb = &s->light_buffers.per_light[light];
-    for (i = 0; i < s->loose_count; i++)
-        if (s->loose[i] != skip && rt__shadow_test(s, s->loose[i], ray, tr, &keep))
+    int a;
+    for (i = 0; i < s->loose_count; i++) {
+        const rt_object *o = s->loose[i];
+        if (o == skip)
+            continue;
+        if (o->kind == RT_SHAPE_PLANE && o->casts_shadow && !plane_may_hit(o, ray, 1.0)) {
+            tr->stats.shape_tests[RT_SHAPE_PLANE]++;
+            continue;
+        }
+        if (rt__shadow_test(s, o, ray, tr, &keep))
             return 1;
+    }
+    if (k == end) {
+        *color = rt_color_mul(*color, keep);
+        return 0;
+    }
+    if (inv == NULL) {
+        rt__bvh_ray_init(&br, ray->start, ray->dir);    /* (3 divisions) */
+    } else {
+        br.o[0] = ray->start.x; br.o[1] = ray->start.y; br.o[2] = ray->start.z;
+        for (a = 0; a < 3; a++) {
+            br.inv[a] = inv[a * RT_PACKET_MAX];
+            br.near[a] = br.inv[a] < 0 ? 3 + a : a;
+            br.far[a] = br.inv[a] < 0 ? a : 3 + a;
+        }
+    }
     /* in increasing index: the order of the BVH's depth-first walk, so the
      * filtered light is the same product */
-    k = lb->start[cell];
-    if (k < lb->start[cell + 1])
-        rt__bvh_ray_init(&br, ray->start, ray->dir);    /* (3 divisions) */
-    for (; k < lb->start[cell + 1]; k++) {
+    for (; k < end; k++) {
         const rt_object *o = s->bvh_objects[lb->items[k]];
         if (o == skip || rt__bvh_enter(&s->light_buffers.boxes[lb->items[k]], &br, 1.0) == INFINITY)
             continue;
@@ -783,6 +885,121 @@ int rt__scene_shadow_light(const rt_scene *s, const rt_ray *ray, size_t light,
     }
     *color = rt_color_mul(*color, keep);
     return 0;
+}
+
+int rt__scene_shadow_light(const rt_scene *s, const rt_ray *ray, size_t light,
+                           const rt_object *skip, rt__trace *tr, rt_color *color)
+{
+    uint32_t cell;
+    if (s->light_buffers.per_light == NULL)
+        return rt__scene_shadow_skip(s, ray, skip, tr, color);
+    /* the feeler ends at the light: its direction seen from there */
+    cell = rt__light_buffer_cell(rt_vec3_neg(ray->dir));
+    if (cell == RT_LIGHT_BUFFER_NO_CELL)
+        return rt__scene_shadow_skip(s, ray, skip, tr, color);
+    return shadow_cell(s, ray, &s->light_buffers.per_light[light], cell, NULL, skip, tr, color);
+}
+
+/* For n feelers with directions d[0..2][i], the parts of
+ * rt__light_buffer_cell(−d) that vector loops do well, by its operations
+ * lane by lane (src/core/vector.h): base[i] = RES² · face (−1 for
+ * RT_LIGHT_BUFFER_NO_CELL) and the face coordinates' scaled values fu[i],
+ * fv[i] before truncation (rt__light_buffer_cell_at finishes); and inv[a][i],
+ * the reciprocals of rt__bvh_ray_init.  gcc 12 vectorizes only plain selects
+ * of doubles, and it moves an operation on a select's result into the arms
+ * (a division, an addition of a constant), after which it vectorizes
+ * nothing: hence the selects first, on loaded values, then the divisions,
+ * then the arithmetic.  The face's axis is picked by the scalar routine's
+ * tie rule as weights e0, e1, e2 (one of them 1: exact blends of the finite
+ * components).  Lanes without a cell compute garbage that no one reads (rt
+ * makes no promise about floating-point flags). */
+static RT_VECTOR_CLONES void feeler_lanes(int n, const double *restrict dx,
+                                          const double *restrict dy, const double *restrict dz,
+                                          double *restrict base, double *restrict fu,
+                                          double *restrict fv, double *restrict ix,
+                                          double *restrict iy, double *restrict iz)
+{
+    const double half = 0.5 * RT_LIGHT_BUFFER_RES;
+    double k[RT_PACKET_MAX], f0[RT_PACKET_MAX], f1[RT_PACKET_MAX], fs[RT_PACKET_MAX];
+    int i;
+    for (i = 0; i < n; i++) {
+        double x = -dx[i], y = -dy[i], z = -dz[i];
+        double ax = fabs(x), ay = fabs(y), az = fabs(z);
+        double m1 = ay >= az ? ay : az, m0 = ax >= az ? ax : m1;
+        double w1 = ay >= az ? y : z, w0 = ax >= az ? x : w1, w = ax >= ay ? w0 : w1;
+        double e0 = ax >= ay ? 1.0 : 0.0, e1 = ay >= az ? 1.0 : 0.0;
+        e0 = ax >= az ? e0 : 0.0;
+        f0[i] = e0;
+        f1[i] = e0 > 0 ? 0.0 : e1;
+        fs[i] = w > 0 ? 0.0 : 1.0;      /* the positive or negative face */
+        k[i] = ax >= ay ? m0 : m1;
+        ix[i] = ax >= DBL_MIN ? dx[i] : 1.0;
+        iy[i] = ay >= DBL_MIN ? dy[i] : 1.0;
+        iz[i] = az >= DBL_MIN ? dz[i] : 1.0;
+    }
+    for (i = 0; i < n; i++) {
+        k[i] = half / k[i];
+        ix[i] = 1.0 / ix[i];
+        iy[i] = 1.0 / iy[i];
+        iz[i] = 1.0 / iz[i];
+    }
+    for (i = 0; i < n; i++) {
+        double x = -dx[i], y = -dy[i], z = -dz[i];
+        double ax = fabs(x), ay = fabs(y), az = fabs(z);
+        double e0 = f0[i], e1 = f1[i], e2 = 1 - e0 - e1;
+        double m = e0 * ax + e1 * ay + e2 * az;
+        double u = e0 * y + e1 * z + e2 * x, v = e0 * z + e1 * x + e2 * y;
+        double face = 2 * (e1 + 2 * e2) + fs[i];
+        double ok = ax <= DBL_MAX ? 1.0 : 0.0;
+        ok = ay <= DBL_MAX ? ok : 0.0;
+        ok = az <= DBL_MAX ? ok : 0.0;
+        ok = m > 0 ? ok : 0.0;
+        ok = k[i] <= DBL_MAX ? ok : 0.0;
+        fu[i] = u * k[i] + half;
+        fv[i] = v * k[i] + half;
+        /* (a product, not a select: gcc would move the face's arithmetic
+         * into the select's arm) */
+        base[i] = face * (RT_LIGHT_BUFFER_RES * RT_LIGHT_BUFFER_RES) * ok + (ok - 1);
+    }
+    for (i = 0; i < n; i++) {
+        ix[i] = fabs(dx[i]) >= DBL_MIN ? ix[i] : copysign(INFINITY, dx[i]);
+        iy[i] = fabs(dy[i]) >= DBL_MIN ? iy[i] : copysign(INFINITY, dy[i]);
+        iz[i] = fabs(dz[i]) >= DBL_MIN ? iz[i] : copysign(INFINITY, dz[i]);
+    }
+}
+
+void rt__feeler_cells(int n, const double *const dir[3], uint32_t *cell,
+                      double inv[3][RT_PACKET_MAX])
+{
+    double base[RT_PACKET_MAX], fu[RT_PACKET_MAX], fv[RT_PACKET_MAX];
+    int i;
+    feeler_lanes(n, dir[0], dir[1], dir[2], base, fu, fv, inv[0], inv[1], inv[2]);
+    for (i = 0; i < n; i++)
+        cell[i] = base[i] < 0 ? RT_LIGHT_BUFFER_NO_CELL
+                              : (uint32_t)base[i] + rt__light_buffer_cell_at(fu[i], fv[i]);
+}
+
+void rt__scene_shadow_light_packet(const rt_scene *s, const rt_ray *rays,
+                                   const double *const dir[3], const rt_object *const *skip,
+                                   int n, size_t light, rt__trace *tr, rt_color *color,
+                                   int *blocked)
+{
+    const rt__light_buffer *lb;
+    double inv[3][RT_PACKET_MAX];
+    uint32_t cell[RT_PACKET_MAX];
+    int i;
+    if (s->light_buffers.per_light == NULL) {
+        for (i = 0; i < n; i++)
+            blocked[i] = rt__scene_shadow_skip(s, &rays[i], skip[i], tr, &color[i]);
+        return;
+    }
+    lb = &s->light_buffers.per_light[light];
+    rt__feeler_cells(n, dir, cell, inv);
+    for (i = 0; i < n; i++)
+        blocked[i] = cell[i] == RT_LIGHT_BUFFER_NO_CELL
+                         ? rt__scene_shadow_skip(s, &rays[i], skip[i], tr, &color[i])
+                         : shadow_cell(s, &rays[i], lb, cell[i], &inv[0][i], skip[i], tr,
+                                       &color[i]);
 }
 
 int rt__scene_shadow_skip(const rt_scene *s, const rt_ray *ray, const rt_object *skip,
