@@ -10,10 +10,10 @@
  * can magnify world-space rounding by the condition number κ = ‖A‖‖A⁻¹‖ of
  * the CTM (times the CSG parents').  The offset must clear both, with room:
  *   d = RT_SPAWN_ULPS_BASE · ε · κ · (|p| + (2 + u)|t c|)   (∞-norms)
- * RT_SPAWN_ULPS_BASE = 16 covers the 3-term dot products of both transforms
- * (γ₃ each way), the offset's own rounding, and a factor 2 of slack; it was
- * checked by tests/test_spawn.c (10⁶ spawned rays, every shape, random CTMs
- * with scales 1e-6 … 1e7 and anisotropy up to 1e4: 0 self-intersections).
+ * RT_SPAWN_ULPS_BASE = 4 was chosen by measurement (docs/numerics.md):
+ * tests/test_spawn.c (10⁶ spawned rays, every shape, random CTMs with
+ * scales 1e-6 … 1e7 and anisotropy up to 1e4) gives 1059 self-intersections
+ * at 1/16 and none from 1/4 up, so 4 leaves a margin of 16.
  */
 #define RT_SPAWN_ULPS_BASE 4.0
 
