@@ -522,6 +522,18 @@ typedef struct torus_dd {
     double oh, ol;               /* 1 + r² to ~ε²                         */
 } torus_dd;
 
+/* two-sum by the larger magnitude: s + e = a + b exactly (Fast2Sum with
+ * its operands ordered by selects), e ready 2 operations after s instead
+ * of 4 (Knuth's two-sum); the same s and e */
+TORUS_FN double two_sum_ordered(double a, double b, double *e)
+{
+    double s = a + b;
+    int o = fabs(a) >= fabs(b);
+    double big = o ? a : b, small = o ? b : a;
+    *e = small - (s - big);
+    return s;
+}
+
 TORUS_FN double torus_f_dd(double t, rt_vec3 S, rt_vec3 c, const torus_dd *K,
                            rt_vec3 *X, double *xc, double *v, double *vlo,
                            int hw)
@@ -532,9 +544,9 @@ TORUS_FN double torus_f_dd(double t, rt_vec3 S, rt_vec3 c, const torus_dd *K,
     px = TORUS_TWO_PROD(hw, c.x, t, &pxe);
     py = TORUS_TWO_PROD(hw, c.y, t, &pye);
     pz = TORUS_TWO_PROD(hw, c.z, t, &pze);
-    sx = rt__dd_two_sum(S.x, px, &sxe);
-    sy = rt__dd_two_sum(S.y, py, &sye);
-    sz = rt__dd_two_sum(S.z, pz, &sze);
+    sx = two_sum_ordered(S.x, px, &sxe);
+    sy = two_sum_ordered(S.y, py, &sye);
+    sz = two_sum_ordered(S.z, pz, &sze);
     lx = sxe + pxe;
     ly = sye + pye;
     lz = sze + pze;
