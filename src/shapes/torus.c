@@ -376,9 +376,17 @@ TORUS_FN double tube_g_d(const torus_line *L, double x, double *g1, double *g2)
  * far).  Only when that model has no root inside, safeguarded Newton on the
  * accurate tube function from `start`. */
 TORUS_FN double g_refine(const torus_line *L, double a, double b, int sa,
-                       double start)
+                       double start, const double fe[3], int outer)
 {
     double x, ga = 0.0, gb = 0.0, ge[3];
+    /* `start` an end of [lo, hi] itself (not a critical point, not the
+     * ray's start; `outer`) with F' there (fe[] = F, F', F'') large
+     * against F's noise: the root is within ~2 (|F| + eb) / |F'| of it,
+     * where Newton converges (TORUS_NEWTON_QUAD's test), so the polish
+     * starts at `start` itself (equatorial rays: the bounding sphere's
+     * ends are on the outer equator) */
+    if (outer && (fabs(fe[0]) + L->ebmax) * fabs(fe[2]) <= TORUS_NEWTON_QUAD * fe[1] * fe[1])
+        return start;
     ge[0] = tube_g_d(L, start, &ge[1], &ge[2]);
     /* G's own sign at `start` contradicts the one the bracket was built on:
      * the root is within G's rounding of `start`, where Newton (overshooting
@@ -644,7 +652,7 @@ TORUS_FN double polish_t(double t, double ta, double tb, int sa, rt_vec3 S,
              * method: third order), so that the last step rounds to the
              * nearest double instead of landing a few hundredths of an ulp
              * off, on the wrong side of a half-way point */
-            double p = -0.5 * f2 * h * h * i1;
+            double p = (-0.5 * f2 * i1) * (h * h);
             /* the error left after this third-order step, from Chebyshev's
              * error constant: 2 p² / h = |p F'' h / F'| (from F'') and
              * |F''' h³ / (6 F')| with F''' = 24 (X·c) |c|² */
@@ -684,12 +692,15 @@ TORUS_FN double polish_t(double t, double ta, double tb, int sa, rt_vec3 S,
  * previous bracket's right end, and what it returned). */
 TORUS_FN double bracket_start(const torus_line *L, torus_root *R, const double pts[],
                               const double (*val)[3], const int sgn[], const int noisy[],
-                              int ia, int ib, int e_prev, double sd_prev)
+                              int ia, int ib, int e_prev, double sd_prev, int i_lo,
+                              int i_hi)
 {
     int from_a, e;
     double sd;
     if (noisy[ia] || noisy[ib]) {
-        R->u = g_refine(L, pts[ia], pts[ib], sgn[ia], noisy[ia] ? pts[ia] : pts[ib]);
+        int en = noisy[ia] ? ia : ib;
+        R->u = g_refine(L, pts[ia], pts[ib], sgn[ia], pts[en], val[en],
+                        !(noisy[ia] && noisy[ib]) && (en == i_hi || en == i_lo));
         R->active = 0;
         return -2.0;
     }
@@ -926,6 +937,9 @@ TORUS_FN int torus_hit(double r, const rt_ray *ray, rt_hitinfo hits[RT_TORUS_MAX
             last = i;
         }
         if (nj_ > 0) {
+            /* the index of lo when it is an end of [lo, hi] (not the ray's
+             * start: there G(S) decided the sign), else none */
+            int i_lo = lo_is_start ? -1 : 0;
             torus_root R0 = { 0 }, R1 = { 0 }, R2 = { 0 }, R3 = { 0 };
             double ta = 0.0, tb = 0.0, tc_ = 0.0, td = 0.0, e;
             rt_vec3 na, nb, nc, nd;
@@ -933,16 +947,16 @@ TORUS_FN int torus_hit(double r, const rt_ray *ray, rt_hitinfo hits[RT_TORUS_MAX
             K.oh = rt__dd_fast_two_sum(1.0, K.r2h, &e);
             K.ol = e + K.r2l;
             double sd = bracket_start(&L, &R0, pts, (const double (*)[3])val, sgn,
-                                      noisy, ja[0], jb[0], -1, 0.0);
+                                      noisy, ja[0], jb[0], -1, 0.0, i_lo, np - 1);
             if (nj_ > 1)
                 sd = bracket_start(&L, &R1, pts, (const double (*)[3])val, sgn, noisy,
-                                   ja[1], jb[1], jb[0], sd);
+                                   ja[1], jb[1], jb[0], sd, i_lo, np - 1);
             if (nj_ > 2)
                 sd = bracket_start(&L, &R2, pts, (const double (*)[3])val, sgn, noisy,
-                                   ja[2], jb[2], jb[1], sd);
+                                   ja[2], jb[2], jb[1], sd, i_lo, np - 1);
             if (nj_ > 3)
                 (void)bracket_start(&L, &R3, pts, (const double (*)[3])val, sgn, noisy,
-                                    ja[3], jb[3], jb[2], sd);
+                                    ja[3], jb[3], jb[2], sd, i_lo, np - 1);
             roots_refine(&L, &R0, &R1, &R2, &R3);
             /* 5. polish on F in double-double along the ray S + cs t (cs: c,
              * or c 2^-ex when c was rescaled, so that the error-free
