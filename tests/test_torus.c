@@ -299,6 +299,49 @@ static void torus_ray_dipping_below_top_circle_hits_twice(void **state)
         }
 }
 
+static void torus_horizontal_ray_at_the_top_plane_has_no_hit_one_ulp_below_has_all(
+    void **state)
+{
+    /* A horizontal ray at |z| >= r stops at the slab test (G >= 0 on it, no
+     * sign change), exactly, without slack; one ulp inside (|z| = r − ulp)
+     * it still crosses: along y at x = 1 twice (ρ = 1 + w), along x through
+     * the centre four times, at ρ = 1 ± w, w = sqrt(r² − z²). */
+    (void)state;
+    for (int i = 0; i < NRADII; i++)
+        for (int j = 0; j < NSCALES; j++)
+            for (int sg = -1; sg <= 1; sg += 2) {
+                double r = RADII[i], sc = SCALES[j];
+                double zin = sg * nextafter(r, 0), zout[2] = { sg * r, sg * nextafter(r, 1) };
+                long double w = sqrtl(((long double)r - fabs(zin)) * ((long double)r + fabs(zin)));
+                rt_hitinfo h[4];
+                rt_ray ray;
+                int n;
+                for (int k = 0; k < 2; k++) {
+                    ray = rt_ray_make(rt_vec3_make(1, -3, zout[k]), rt_vec3_make(0, sc, 0));
+                    assert_int_equal(rt_torus_hit(r, &ray, h), 0);
+                    ray = rt_ray_make(rt_vec3_make(-3, 0, zout[k]), rt_vec3_make(sc, 0, 0));
+                    assert_int_equal(rt_torus_hit(r, &ray, h), 0);
+                }
+                ray = rt_ray_make(rt_vec3_make(1, -3, zin), rt_vec3_make(0, sc, 0));
+                n = rt_torus_hit(r, &ray, h);
+                assert_int_equal(n, 2);
+                check_hits(r, &ray, h, n);
+                {
+                    long double y = sqrtl(w * (2 + w));
+                    check_t(h[0].t, (3 - y) / sc, T_TOL);
+                    check_t(h[1].t, (3 + y) / sc, T_TOL);
+                }
+                ray = rt_ray_make(rt_vec3_make(-3, 0, zin), rt_vec3_make(sc, 0, 0));
+                n = rt_torus_hit(r, &ray, h);
+                assert_int_equal(n, 4);
+                check_hits(r, &ray, h, n);
+                check_t(h[0].t, (2 - w) / sc, T_TOL);
+                check_t(h[1].t, (2 + w) / sc, T_TOL);
+                check_t(h[2].t, (4 - w) / sc, T_TOL);
+                check_t(h[3].t, (4 + w) / sc, T_TOL);
+            }
+}
+
 static void torus_ray_dipping_below_top_circle_regressions(void **state)
 {
     /* rays (from the bench's top-circle family) on which the previous
@@ -522,6 +565,7 @@ int main(void)
         cmocka_unit_test(torus_ray_starting_in_tube_exits_once),
         cmocka_unit_test(torus_ray_tangent_to_top_circle_touches_or_misses),
         cmocka_unit_test(torus_ray_dipping_below_top_circle_hits_twice),
+        cmocka_unit_test(torus_horizontal_ray_at_the_top_plane_has_no_hit_one_ulp_below_has_all),
         cmocka_unit_test(torus_ray_dipping_below_top_circle_regressions),
         cmocka_unit_test(torus_oracle_grazing_regressions),
         cmocka_unit_test(torus_dd_transforms_are_exact),

@@ -814,7 +814,12 @@ TORUS_FN int torus_hit(double r, const rt_ray *ray, rt_hitinfo hits[RT_TORUS_MAX
         if (za > zb) { double tmp = za; za = zb; zb = tmp; }
         if (za > lo) { lo = za; lo_is_start = 0; }
         if (zb < hi) hi = zb;
-    } else if (fabs(P0.z) > r + TORUS_SLACK) {
+    } else if (fabs(P0.z) >= r) {
+        /* a horizontal line (cs.z = 0: P0.z = S.z exactly, no slack needed)
+         * at or beyond the tube's top or bottom plane: there G = (ρ − 1)² +
+         * (z² − r²) >= 0 everywhere, zero only where it touches the top
+         * circle, so it has no sign change, i.e. no hit (rays tangent to the
+         * top circle stop here instead of after the whole search) */
         return 0;
     }
     if (!(lo < hi))
