@@ -599,8 +599,8 @@ TORUS_FN double torus_f_dd(double t, rt_vec3 S, rt_vec3 c, const torus_dd *K,
  * the root of the local quadratic model on the side the sign of F points
  * to; Newton steps follow.  The iteration stops when the error left by
  * the last (third-order) step is below TORUS_POLISH_TOL |t|.
- * *nrm: the outward normal ∇F/8 = (v x, v y, (v + 2) z)/2 (= ρ ∇G/2 on
- * the surface) at the t returned. */
+ * *nrm: the outward normal ∇F/4 = (v x, v y, (v + 2) z) (= ρ ∇G on the
+ * surface) at the t returned. */
 TORUS_FN double polish_t(double t, double ta, double tb, int sa, rt_vec3 S,
                          rt_vec3 c, const torus_dd *K, rt_vec3 *nrm, int hw)
 {
@@ -672,14 +672,15 @@ TORUS_FN double polish_t(double t, double ta, double tb, int sa, rt_vec3 S,
         t = tn;
     }
     {
-        /* ∇F/8 at the t returned, from the last evaluation (at te) moved
+        /* ∇F/4 at the t returned, from the last evaluation (at te) moved
          * by dt = t − te: X + c dt, v + dt (2 X·c + |c|² dt) (v = |X|² −
          * (1 + r²) to ~ε², so no cancellation).  On the surface v =
-         * 2 (ρ − 1), so this is ρ ∇G/2 = ((ρ − 1) x, (ρ − 1) y, ρ z),
-         * without ρ. */
+         * 2 (ρ − 1), so this is ρ ∇G = 2 ((ρ − 1) x, (ρ − 1) y, ρ z),
+         * without ρ (∇F/8 would cost a product on the chain's end for an
+         * exact factor of two: the normal is not normalised anyway). */
         double dt = t - te, vn = ve + dt * (2.0 * xce + c2 * dt);
         rt_vec3 Xn = rt_vec3_add_scaled(Xe, c, dt);
-        *nrm = rt_vec3_make(0.5 * vn * Xn.x, 0.5 * vn * Xn.y, (0.5 * vn + 1.0) * Xn.z);
+        *nrm = rt_vec3_make(vn * Xn.x, vn * Xn.y, (vn + 2.0) * Xn.z);
     }
     return t;
 }
