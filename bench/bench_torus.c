@@ -382,7 +382,8 @@ static void score(tally *T, const ray_case *k, const long double *ref, int nref,
  * repeated to last >= 1 ms; summary: the ray-weighted mean over all families
  * but graze_rot_k13), the two routines alternating (which one goes first
  * swaps every round), `rounds` rounds; per family and in total, the min and
- * median over the rounds.  Thread CPU time, so that time the process spends
+ * median over the rounds, and the median of the per-round ratio of the
+ * totals.  Thread CPU time, so that time the process spends
  * descheduled on a shared machine does not count.  Also the missed / false
  * counts of both (oracle_match.h), to catch a broken build. */
 #include "oracle_match.h"
@@ -465,6 +466,17 @@ static int oracle_ab(const char *path, int rounds)
             }
             tot[m][R] = sum / w;
         }
+    {
+        /* the per-round ratio of the two totals: the two routines ran
+         * back to back in each round, so load that shifts between rounds
+         * cancels in it */
+        double rat[ORACLE_MAX_ROUNDS];
+        for (int R = 0; R < rounds; R++)
+            rat[R] = tot[0][R] / tot[1][R];
+        qsort(rat, (size_t)rounds, sizeof(double), cmp_double);
+        printf("rt_torus_hit / prev, per round: median %.4f (quartiles %.4f, %.4f)\n",
+               rat[rounds / 2], rat[rounds / 4], rat[3 * rounds / 4]);
+    }
     printf("%-14s %5s   %-26s   %-26s\n", "family", "rays", "rt_torus_hit min (median)", "prev min (median)");
     for (int f = 0; f < nf; f++) {
         printf("%-14s %5ld", cs[fs[f]].fam, fc[f]);
