@@ -104,7 +104,9 @@
  * |F'' h| <= TORUS_NEWTON_QUAD |F'| (the quadratic model then moves the
  * step by at most ~1/4 of itself); beyond it (near-double roots, a start
  * between the two roots of a grazing pair) the polish steps to the root of
- * the local quadratic model instead. */
+ * the local quadratic model instead.  The same test, with |F| raised by
+ * its error bound, lets a noisy end of [lo, hi] start the polish itself
+ * (g_refine). */
 #define TORUS_NEWTON_QUAD 0.5
 /* At most this many polish steps: one on the common path (the start from
  * the quartic in u is already within ~ulp / r); a near-double root takes a
@@ -370,11 +372,13 @@ TORUS_FN double tube_g_d(const torus_line *L, double x, double *g1, double *g2)
 
 /* A start for the polish in [a, b], G of sign sa at a, for brackets with
  * an end where F is lost in its rounding noise (near-tangent rays, roots
- * next to a culling end): the root of G's local quadratic model at the end
- * `start`, next to which the root is expected (that end is usually a
- * critical point of F, where G' ~ 0 and a plain Newton step would be thrown
- * far).  Only when that model has no root inside, safeguarded Newton on the
- * accurate tube function from `start`. */
+ * next to a culling end): `start` itself when Newton from it is safe (an
+ * end of [lo, hi], `outer`; fe[]: F, F', F'' there), else the root of G's
+ * local quadratic model at the end `start`, next to which the root is
+ * expected (that end is usually a critical point of F, where G' ~ 0 and a
+ * plain Newton step would be thrown far).  Only when that model has no
+ * root inside, safeguarded Newton on the accurate tube function from
+ * `start`. */
 TORUS_FN double g_refine(const torus_line *L, double a, double b, int sa,
                        double start, const double fe[3], int outer)
 {
@@ -385,7 +389,8 @@ TORUS_FN double g_refine(const torus_line *L, double a, double b, int sa,
      * where Newton converges (TORUS_NEWTON_QUAD's test), so the polish
      * starts at `start` itself (equatorial rays: the bounding sphere's
      * ends are on the outer equator) */
-    if (outer && (fabs(fe[0]) + L->ebmax) * fabs(fe[2]) <= TORUS_NEWTON_QUAD * fe[1] * fe[1])
+    if (outer &&
+        (fabs(fe[0]) + L->ebmax) * fabs(fe[2]) <= TORUS_NEWTON_QUAD * fe[1] * fe[1])
         return start;
     ge[0] = tube_g_d(L, start, &ge[1], &ge[2]);
     /* G's own sign at `start` contradicts the one the bracket was built on:
@@ -690,7 +695,8 @@ TORUS_FN double polish_t(double t, double ta, double tb, int sa, rt_vec3 S,
  * 0); otherwise R set up for Halley from the model root at the end with the
  * smaller |F|.  Returns model_sqrt() at that end (or -2 when none): a
  * critical point between two brackets serves both (e_prev, sd_prev: the
- * previous bracket's right end, and what it returned). */
+ * previous bracket's right end, and what it returned).  i_lo, i_hi: the
+ * indices of lo (-1 when lo is the ray's start) and hi in pts[]. */
 TORUS_FN double bracket_start(const torus_line *L, torus_root *R, const double pts[],
                               const double (*val)[3], const int sgn[], const int noisy[],
                               int ia, int ib, int e_prev, double sd_prev, int i_lo,
