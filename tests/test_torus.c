@@ -456,6 +456,40 @@ static void torus_bad_input_gives_no_hits(void **state)
     (void)rt_torus_hit(0.5, &big_c, h);         /* no crash, no assertion */
 }
 
+static void torus_non_finite_component_gives_no_hits(void **state)
+{
+    /* NaN, +Inf or -Inf in any one (or every) component of the start or
+     * the direction of rays that hit (axis-aligned, with zero components
+     * that meet the infinity in 0 * Inf, and oblique) */
+    static const double bad[3] = { NAN, INFINITY, -INFINITY };
+    const rt_ray base[3] = {
+        rt_ray_make(rt_vec3_make(-5, 0, 0), rt_vec3_make(1, 0, 0)),
+        rt_ray_make(rt_vec3_make(-3, 0.1, 0.02), rt_vec3_make(1, 0.01, 0.005)),
+        rt_ray_make(rt_vec3_make(1, -3, 0.05), rt_vec3_make(0, 1e-200, 0)),
+    };
+    rt_hitinfo h[4];
+    (void)state;
+    for (int b = 0; b < 3; b++) {
+        assert_true(rt_torus_hit(0.1, &base[b], h) >= 2);
+        for (int k = 0; k < 3; k++) {
+            for (int i = 0; i < 6; i++) {
+                rt_ray ray = base[b];
+                double *v = i < 3 ? &ray.start.x + i : &ray.dir.x + (i - 3);
+                *v = bad[k];
+                assert_int_equal(rt_torus_hit(0.1, &ray, h), 0);
+            }
+            {
+                rt_ray ray = base[b];
+                ray.start = rt_vec3_make(bad[k], bad[k], bad[k]);
+                assert_int_equal(rt_torus_hit(0.1, &ray, h), 0);
+                ray = base[b];
+                ray.dir = rt_vec3_make(bad[k], bad[k], bad[k]);
+                assert_int_equal(rt_torus_hit(0.1, &ray, h), 0);
+            }
+        }
+    }
+}
+
 /* ---- seeded random rays ---------------------------------------------------- */
 static unsigned long long rng = 12345;
 static double urand(void)
@@ -570,6 +604,7 @@ int main(void)
         cmocka_unit_test(torus_oracle_grazing_regressions),
         cmocka_unit_test(torus_dd_transforms_are_exact),
         cmocka_unit_test(torus_bad_input_gives_no_hits),
+        cmocka_unit_test(torus_non_finite_component_gives_no_hits),
         cmocka_unit_test(torus_random_rays_satisfy_the_equation_and_match_sampling),
         cmocka_unit_test(torus_random_rays_starting_inside_alternate),
     };
