@@ -104,7 +104,9 @@
  * |F'' h| <= TORUS_NEWTON_QUAD |F'| (the quadratic model then moves the
  * step by at most ~1/4 of itself); beyond it (near-double roots, a start
  * between the two roots of a grazing pair) the polish steps to the root of
- * the local quadratic model instead. */
+ * the local quadratic model instead.  The same test, with |F| raised by
+ * its error bound, lets a noisy end of [lo, hi] start the polish itself
+ * (g_refine). */
 #define TORUS_NEWTON_QUAD 0.5
 /* At most this many polish steps: one on the common path (the start from
  * the quartic in u is already within ~ulp / r); a near-double root takes a
@@ -370,15 +372,26 @@ TORUS_FN double tube_g_d(const torus_line *L, double x, double *g1, double *g2)
 
 /* A start for the polish in [a, b], G of sign sa at a, for brackets with
  * an end where F is lost in its rounding noise (near-tangent rays, roots
- * next to a culling end): the root of G's local quadratic model at the end
- * `start`, next to which the root is expected (that end is usually a
- * critical point of F, where G' ~ 0 and a plain Newton step would be thrown
- * far).  Only when that model has no root inside, safeguarded Newton on the
- * accurate tube function from `start`. */
+ * next to a culling end): `start` itself when Newton from it is safe (an
+ * end of [lo, hi], `outer`; fe[]: F, F', F'' there), else the root of G's
+ * local quadratic model at the end `start`, next to which the root is
+ * expected (that end is usually a critical point of F, where G' ~ 0 and a
+ * plain Newton step would be thrown far).  Only when that model has no
+ * root inside, safeguarded Newton on the accurate tube function from
+ * `start`. */
 TORUS_FN double g_refine(const torus_line *L, double a, double b, int sa,
-                       double start)
+                       double start, const double fe[3], int outer)
 {
     double x, ga = 0.0, gb = 0.0, ge[3];
+    /* `start` an end of [lo, hi] itself (not a critical point, not the
+     * ray's start; `outer`) with F' there (fe[] = F, F', F'') large
+     * against F's noise: the root is within ~2 (|F| + eb) / |F'| of it,
+     * where Newton converges (TORUS_NEWTON_QUAD's test), so the polish
+     * starts at `start` itself (equatorial rays: the bounding sphere's
+     * ends are on the outer equator) */
+    if (outer &&
+        (fabs(fe[0]) + L->ebmax) * fabs(fe[2]) <= TORUS_NEWTON_QUAD * fe[1] * fe[1])
+        return start;
     ge[0] = tube_g_d(L, start, &ge[1], &ge[2]);
     /* G's own sign at `start` contradicts the one the bracket was built on:
      * the root is within G's rounding of `start`, where Newton (overshooting
@@ -522,6 +535,18 @@ typedef struct torus_dd {
     double oh, ol;               /* 1 + r² to ~ε²                         */
 } torus_dd;
 
+/* two-sum by the larger magnitude: s + e = a + b exactly (Fast2Sum with
+ * its operands ordered by selects), e ready 2 operations after s instead
+ * of 4 (Knuth's two-sum); the same s and e */
+TORUS_FN double two_sum_ordered(double a, double b, double *e)
+{
+    double s = a + b;
+    int o = fabs(a) >= fabs(b);
+    double big = o ? a : b, small = o ? b : a;
+    *e = small - (s - big);
+    return s;
+}
+
 TORUS_FN double torus_f_dd(double t, rt_vec3 S, rt_vec3 c, const torus_dd *K,
                            rt_vec3 *X, double *xc, double *v, double *vlo,
                            int hw)
@@ -532,9 +557,9 @@ TORUS_FN double torus_f_dd(double t, rt_vec3 S, rt_vec3 c, const torus_dd *K,
     px = TORUS_TWO_PROD(hw, c.x, t, &pxe);
     py = TORUS_TWO_PROD(hw, c.y, t, &pye);
     pz = TORUS_TWO_PROD(hw, c.z, t, &pze);
-    sx = rt__dd_two_sum(S.x, px, &sxe);
-    sy = rt__dd_two_sum(S.y, py, &sye);
-    sz = rt__dd_two_sum(S.z, pz, &sze);
+    sx = two_sum_ordered(S.x, px, &sxe);
+    sy = two_sum_ordered(S.y, py, &sye);
+    sz = two_sum_ordered(S.z, pz, &sze);
     lx = sxe + pxe;
     ly = sye + pye;
     lz = sze + pze;
@@ -579,8 +604,8 @@ TORUS_FN double torus_f_dd(double t, rt_vec3 S, rt_vec3 c, const torus_dd *K,
  * the root of the local quadratic model on the side the sign of F points
  * to; Newton steps follow.  The iteration stops when the error left by
  * the last (third-order) step is below TORUS_POLISH_TOL |t|.
- * *nrm: the outward normal ∇F/8 = (v x, v y, (v + 2) z)/2 (= ρ ∇G/2 on
- * the surface) at the t returned. */
+ * *nrm: the outward normal ∇F/4 = (v x, v y, (v + 2) z) (= ρ ∇G on the
+ * surface) at the t returned. */
 TORUS_FN double polish_t(double t, double ta, double tb, int sa, rt_vec3 S,
                          rt_vec3 c, const torus_dd *K, rt_vec3 *nrm, int hw)
 {
@@ -632,7 +657,7 @@ TORUS_FN double polish_t(double t, double ta, double tb, int sa, rt_vec3 S,
              * method: third order), so that the last step rounds to the
              * nearest double instead of landing a few hundredths of an ulp
              * off, on the wrong side of a half-way point */
-            double p = -0.5 * f2 * h * h * i1;
+            double p = (-0.5 * f2 * i1) * (h * h);
             /* the error left after this third-order step, from Chebyshev's
              * error constant: 2 p² / h = |p F'' h / F'| (from F'') and
              * |F''' h³ / (6 F')| with F''' = 24 (X·c) |c|² */
@@ -652,14 +677,15 @@ TORUS_FN double polish_t(double t, double ta, double tb, int sa, rt_vec3 S,
         t = tn;
     }
     {
-        /* ∇F/8 at the t returned, from the last evaluation (at te) moved
+        /* ∇F/4 at the t returned, from the last evaluation (at te) moved
          * by dt = t − te: X + c dt, v + dt (2 X·c + |c|² dt) (v = |X|² −
          * (1 + r²) to ~ε², so no cancellation).  On the surface v =
-         * 2 (ρ − 1), so this is ρ ∇G/2 = ((ρ − 1) x, (ρ − 1) y, ρ z),
-         * without ρ. */
+         * 2 (ρ − 1), so this is ρ ∇G = 2 ((ρ − 1) x, (ρ − 1) y, ρ z),
+         * without ρ (∇F/8 would cost a product on the chain's end for an
+         * exact factor of two: the normal is not normalised anyway). */
         double dt = t - te, vn = ve + dt * (2.0 * xce + c2 * dt);
         rt_vec3 Xn = rt_vec3_add_scaled(Xe, c, dt);
-        *nrm = rt_vec3_make(0.5 * vn * Xn.x, 0.5 * vn * Xn.y, (0.5 * vn + 1.0) * Xn.z);
+        *nrm = rt_vec3_make(vn * Xn.x, vn * Xn.y, (vn + 2.0) * Xn.z);
     }
     return t;
 }
@@ -669,15 +695,19 @@ TORUS_FN double polish_t(double t, double ta, double tb, int sa, rt_vec3 S,
  * 0); otherwise R set up for Halley from the model root at the end with the
  * smaller |F|.  Returns model_sqrt() at that end (or -2 when none): a
  * critical point between two brackets serves both (e_prev, sd_prev: the
- * previous bracket's right end, and what it returned). */
+ * previous bracket's right end, and what it returned).  i_lo, i_hi: the
+ * indices of lo (-1 when lo is the ray's start) and hi in pts[]. */
 TORUS_FN double bracket_start(const torus_line *L, torus_root *R, const double pts[],
                               const double (*val)[3], const int sgn[], const int noisy[],
-                              int ia, int ib, int e_prev, double sd_prev)
+                              int ia, int ib, int e_prev, double sd_prev, int i_lo,
+                              int i_hi)
 {
     int from_a, e;
     double sd;
     if (noisy[ia] || noisy[ib]) {
-        R->u = g_refine(L, pts[ia], pts[ib], sgn[ia], noisy[ia] ? pts[ia] : pts[ib]);
+        int en = noisy[ia] ? ia : ib;
+        R->u = g_refine(L, pts[ia], pts[ib], sgn[ia], pts[en], val[en],
+                        !(noisy[ia] && noisy[ib]) && (en == i_hi || en == i_lo));
         R->active = 0;
         return -2.0;
     }
@@ -791,7 +821,12 @@ TORUS_FN int torus_hit(double r, const rt_ray *ray, rt_hitinfo hits[RT_TORUS_MAX
         if (za > zb) { double tmp = za; za = zb; zb = tmp; }
         if (za > lo) { lo = za; lo_is_start = 0; }
         if (zb < hi) hi = zb;
-    } else if (fabs(P0.z) > r + TORUS_SLACK) {
+    } else if (fabs(P0.z) >= r) {
+        /* a horizontal line (cs.z = 0: P0.z = S.z exactly, no slack needed)
+         * at or beyond the tube's top or bottom plane: there G = (ρ − 1)² +
+         * (z² − r²) >= 0 everywhere, zero only where it touches the top
+         * circle, so it has no sign change, i.e. no hit (rays tangent to the
+         * top circle stop here instead of after the whole search) */
         return 0;
     }
     if (!(lo < hi))
@@ -914,6 +949,9 @@ TORUS_FN int torus_hit(double r, const rt_ray *ray, rt_hitinfo hits[RT_TORUS_MAX
             last = i;
         }
         if (nj_ > 0) {
+            /* the index of lo when it is an end of [lo, hi] (not the ray's
+             * start: there G(S) decided the sign), else none */
+            int i_lo = lo_is_start ? -1 : 0;
             torus_root R0 = { 0 }, R1 = { 0 }, R2 = { 0 }, R3 = { 0 };
             double ta = 0.0, tb = 0.0, tc_ = 0.0, td = 0.0, e;
             rt_vec3 na, nb, nc, nd;
@@ -921,16 +959,16 @@ TORUS_FN int torus_hit(double r, const rt_ray *ray, rt_hitinfo hits[RT_TORUS_MAX
             K.oh = rt__dd_fast_two_sum(1.0, K.r2h, &e);
             K.ol = e + K.r2l;
             double sd = bracket_start(&L, &R0, pts, (const double (*)[3])val, sgn,
-                                      noisy, ja[0], jb[0], -1, 0.0);
+                                      noisy, ja[0], jb[0], -1, 0.0, i_lo, np - 1);
             if (nj_ > 1)
                 sd = bracket_start(&L, &R1, pts, (const double (*)[3])val, sgn, noisy,
-                                   ja[1], jb[1], jb[0], sd);
+                                   ja[1], jb[1], jb[0], sd, i_lo, np - 1);
             if (nj_ > 2)
                 sd = bracket_start(&L, &R2, pts, (const double (*)[3])val, sgn, noisy,
-                                   ja[2], jb[2], jb[1], sd);
+                                   ja[2], jb[2], jb[1], sd, i_lo, np - 1);
             if (nj_ > 3)
                 (void)bracket_start(&L, &R3, pts, (const double (*)[3])val, sgn, noisy,
-                                    ja[3], jb[3], jb[2], sd);
+                                    ja[3], jb[3], jb[2], sd, i_lo, np - 1);
             roots_refine(&L, &R0, &R1, &R2, &R3);
             /* 5. polish on F in double-double along the ray S + cs t (cs: c,
              * or c 2^-ex when c was rescaled, so that the error-free
