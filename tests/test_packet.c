@@ -322,12 +322,10 @@ static void finite_plane_times_match_one_ray_at_a_time(void **state)
  * there when a generic component is not finite, and a packet must agree
  * rather than take the z components' finite time; below them an ordinary
  * floor is hit. */
-static void packets_over_a_floor_with_overflowing_generic_rays_match_one_by_one(void **state)
+static rt_scene *overflowing_floors_scene(void)
 {
     rt_scene *s = NULL;
-    long hits = 0;
-    int i, k;
-    (void)state;
+    int i;
     assert_int_equal(rt_scene_create(&s), RT_OK);
     for (i = 0; i < 3; i++) {
         rt_object *p = NULL;
@@ -347,6 +345,15 @@ static void packets_over_a_floor_with_overflowing_generic_rays_match_one_by_one(
         assert_int_equal(rt_scene_add_object(s, o), RT_OK);
     }
     assert_int_equal(rt_scene_commit(s), RT_OK);
+    return s;
+}
+
+static void packets_over_a_floor_with_overflowing_generic_rays_match_one_by_one(void **state)
+{
+    rt_scene *s = overflowing_floors_scene();
+    long hits = 0;
+    int k;
+    (void)state;
     for (k = 0; k < 200; k++) {
         rt_ray rays[RT_PACKET_MAX];
         rt_vec3 start = rt_vec3_make(uniform(-300, 300), uniform(-300, 300), uniform(2, 30));
@@ -493,6 +500,50 @@ static void camera_grids_have_their_extremes_at_the_corners(void **state)
     rt_scene_destroy(s);
 }
 
+/* The same floors seen by a camera's 8×8 grids (rt__scene_closest_packet
+ * with grid_w: the packet's extent from its corner rays decides whether
+ * the floors' z components alone may be used). */
+static void camera_grids_over_a_floor_with_overflowing_generic_rays_match_one_by_one(void **state)
+{
+    rt_scene *s = overflowing_floors_scene();
+    long hits = 0, round;
+    (void)state;
+    for (round = 0; round < 40; round++) {
+        rt_camera cam;
+        rt__camera_frame f;
+        int width = 64, height = 48, P = 8, qx, qy;
+        rt_vec3 eye = rt_vec3_make(uniform(-300, 300), uniform(-300, 300), uniform(2, 30));
+        rt_vec3 look = rt_vec3_make(eye.x + uniform(-1, 1), eye.y + uniform(-1, 1), eye.z - 1);
+        assert_int_equal(rt_camera_look_at(&cam, eye, look, rt_vec3_make(0, 1, 0), 60,
+                                           (double)width / height), RT_OK);
+        rt__camera_prepare(&cam, width, height, &f);
+        for (qy = 0; qy < height; qy += P)
+            for (qx = 0; qx < width; qx += P) {
+                rt_ray rays[RT_PACKET_MAX];
+                rt__closest got[RT_PACKET_MAX];
+                int found[RT_PACKET_MAX], n = 0, bx, by, i;
+                rt__trace tr;
+                for (by = qy; by < qy + P; by++)
+                    for (bx = qx; bx < qx + P; bx++)
+                        rays[n++] = rt__camera_frame_ray(&f, bx + 0.5, by + 0.5);
+                rt__trace_init(&tr);
+                rt__scene_closest_packet(s, rays, n, P, got, found, &tr);
+                for (i = 0; i < n; i++) {
+                    rt__closest want;
+                    int f1 = rt__scene_closest_deferred(s, &rays[i], &want, &tr);
+                    assert_int_equal(found[i], f1);
+                    if (f1) {
+                        assert_true(got[i].hit.t == want.hit.t && got[i].object == want.object);
+                        hits++;
+                    }
+                }
+                rt__trace_release(&tr);
+            }
+    }
+    assert_true(hits > 40 * 64 * 48 / 2);
+    rt_scene_destroy(s);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -505,6 +556,7 @@ int main(void)
         cmocka_unit_test(packets_over_a_floor_with_overflowing_generic_rays_match_one_by_one),
         cmocka_unit_test(packets_over_similar_spheres_and_floors_match_one_by_one),
         cmocka_unit_test(camera_grids_have_their_extremes_at_the_corners),
+        cmocka_unit_test(camera_grids_over_a_floor_with_overflowing_generic_rays_match_one_by_one),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -30,7 +30,9 @@ typedef struct packet {
                                       tn, the greatest tf                   */
     double inv_lo[3], inv_hi[3];   /* smallest and largest reciprocal        */
     int near[3], far[3];           /* as in rt__bvh_ray, common to all rays */
+    int one_start;                 /* every ray starts at o_near (= o_far)   */
 } packet;
+
 
 /* Entry time of the packet into node n over [0, tmax], or +inf when no ray
  * of the packet can meet it (see the top of the file). */
@@ -198,6 +200,7 @@ static int packet_make(packet *p, const packet_rays *r, int n)
         p->o_near[a] = pos ? ohi : olo;
         p->o_far[a] = pos ? olo : ohi;
     }
+    p->one_start = 0;
     return 1;
 }
 
@@ -241,20 +244,19 @@ static RT_VECTOR_CLONES double farthest_best(const packet_rays *r, int n)
     return m[0];
 }
 
-/* Bit i set for each g[i] >= 0, i < n <= 64 (false for NaN).  gcc and
- * clang do not vectorize the scalar form; SSE2 (every x86-64) compares two
- * lanes and gathers their verdicts with one MOVMSKPD. */
-static uint64_t nonnegative_bits(const double *g, int n)
+/* Bit i set for each nonzero byte f[i], i < n <= 64.  SSE2 (every x86-64)
+ * gathers 16 bytes' top bits with one PMOVMSKB (the bytes are 0 or -1). */
+static uint64_t byte_bits(const signed char *f, int n)
 {
     uint64_t bits = 0;
     int i = 0;
 #if defined(__SSE2__)
-    const __m128d zero = _mm_setzero_pd();
-    for (; i + 2 <= n; i += 2)
-        bits |= (uint64_t)_mm_movemask_pd(_mm_cmpge_pd(_mm_loadu_pd(g + i), zero)) << i;
+    for (; i + 16 <= n; i += 16)
+        bits |= (uint64_t)(unsigned)_mm_movemask_epi8(
+                    _mm_loadu_si128((const __m128i *)(const void *)(f + i))) << i;
 #endif
     for (; i < n; i++)
-        bits |= (uint64_t)(g[i] >= 0) << i;
+        bits |= (uint64_t)(f[i] != 0) << i;
     return bits;
 }
 
@@ -269,7 +271,7 @@ static RT_VECTOR_CLONES uint64_t leaf_mask(const double fn[3], const double ff[3
                                            const packet_rays *r, int n)
 {
     const double nx = fn[0], ny = fn[1], nz = fn[2], fx = ff[0], fy = ff[1], fz = ff[2];
-    double gap[RT_PACKET_MAX];
+    signed char in[RT_PACKET_MAX];  /* verdicts as bytes 0 or -1, for byte_bits */
     int i;
     for (i = 0; i < n; i++) {       /* selects, not branches */
         double t0 = 0, t1 = r->best[i], tn, tf;
@@ -285,9 +287,38 @@ static RT_VECTOR_CLONES uint64_t leaf_mask(const double fn[3], const double ff[3
         tf = (fz - r->o[2][i]) * r->inv[2][i] * RT_BVH_SLAB_SLACK;
         t0 = tn > t0 ? tn : t0;
         t1 = tf < t1 ? tf : t1;
-        gap[i] = t1 - t0;
+        in[i] = (signed char)-(t1 - t0 >= 0);
     }
-    return nonnegative_bits(gap, n);
+    return byte_bits(in, n);
+}
+
+/* leaf_mask for rays that all start at one point o: f − o is then one
+ * number per face for the whole packet, dn[a] = fn[a] − o[a] and
+ * df[a] = ff[a] − o[a], the very doubles each lane would form. */
+static RT_VECTOR_CLONES uint64_t leaf_mask_one(const double dn[3], const double df[3],
+                                               const packet_rays *r, int n)
+{
+    const double nx = dn[0], ny = dn[1], nz = dn[2], fx = df[0], fy = df[1], fz = df[2];
+    const double *ix = r->inv[0], *iy = r->inv[1], *iz = r->inv[2], *best = r->best;
+    signed char in[RT_PACKET_MAX];  /* verdicts as bytes 0 or -1, for byte_bits */
+    int i;
+    for (i = 0; i < n; i++) {       /* leaf_mask's operations, f − o hoisted */
+        double t0 = 0, t1 = best[i], tn, tf;
+        tn = nx * ix[i];
+        tf = fx * ix[i] * RT_BVH_SLAB_SLACK;
+        t0 = tn > t0 ? tn : t0;
+        t1 = tf < t1 ? tf : t1;
+        tn = ny * iy[i];
+        tf = fy * iy[i] * RT_BVH_SLAB_SLACK;
+        t0 = tn > t0 ? tn : t0;
+        t1 = tf < t1 ? tf : t1;
+        tn = nz * iz[i];
+        tf = fz * iz[i] * RT_BVH_SLAB_SLACK;
+        t0 = tn > t0 ? tn : t0;
+        t1 = tf < t1 ? tf : t1;
+        in[i] = (signed char)-(t1 - t0 >= 0);
+    }
+    return byte_bits(in, n);
 }
 
 /* The index of the lowest set bit of a nonzero b. */
@@ -316,7 +347,16 @@ static int leaf_enter(const rt__bvh_node *nd, const packet *p, const packet_rays
         fn[i] = f[p->near[i]];
         ff[i] = f[p->far[i]];
     }
-    for (bits = leaf_mask(fn, ff, r, n); bits != 0; bits &= bits - 1)
+    if (p->one_start) {
+        for (i = 0; i < 3; i++) {
+            fn[i] -= p->o_near[i];
+            ff[i] -= p->o_near[i];
+        }
+        bits = leaf_mask_one(fn, ff, r, n);
+    } else {
+        bits = leaf_mask(fn, ff, r, n);
+    }
+    for (; bits != 0; bits &= bits - 1)
         idx[m++] = lowest_bit(bits);
     return m;
 }
@@ -392,6 +432,28 @@ static RT_VECTOR_CLONES double packet_extent(const packet_rays *r, int n)
     return m[0];
 }
 
+/* packet_extent of a camera grid (see rt__scene_closest_packet) that
+ * packet_make_grid accepted: one start point, not NaN, and every direction
+ * component between those of the four corner rays, whose largest
+ * magnitude is then the grid's (a NaN corner component counts as
+ * infinite, as in packet_extent). */
+static double grid_extent(const packet_rays *r, int n, int grid_w)
+{
+    const int corner[4] = { 0, grid_w - 1, n - grid_w, n - 1 };
+    double e = 0;
+    int a, k;
+    for (a = 0; a < 3; a++) {
+        double v = fabs(r->o[a][0]);
+        e = v > e ? v : e;
+        for (k = 0; k < 4; k++) {
+            v = r->d[a][corner[k]];
+            v = v == v ? fabs(v) : INFINITY;
+            e = v > e ? v : e;
+        }
+    }
+    return e;
+}
+
 /* Whether o's generic rays for a packet of extent `ext` (packet_extent)
  * have only finite components: each is at most four terms of
  * |entry| · max(ext, 1) (a similarity: (ext + |t|) · |1/s|), and four
@@ -450,12 +512,12 @@ static RT_VECTOR_CLONES void plane_times_finite(int n, const double *sz, const d
  * scene's floor) is tested for all rays at once: the generic rays formed
  * as rt__object_generic_ray forms them, the times by rt__plane_times. */
 static void loose_test(const rt_scene *s, const rt_ray *rays, int n, const packet_rays *r,
-                       rt__closest *out, rt__trace *tr)
+                       double extent, rt__closest *out, rt__trace *tr)
 {
     double gs[3][RT_PACKET_MAX], gc[3][RT_PACKET_MAX], t[RT_PACKET_MAX];
     const double *const sp[3] = { gs[0], gs[1], gs[2] };
     const double *const cp[3] = { gc[0], gc[1], gc[2] };
-    double ext = -1;                        /* packet_extent, when needed */
+    double ext = extent;                    /* packet_extent, when needed */
     size_t k;
     int i;
     for (k = 0; k < s->loose_count; k++) {
@@ -602,6 +664,7 @@ static int packet_make_grid(packet *p, const packet_rays *r, int n, int grid_w)
         p->o_near[a] = r->o[a][0];
         p->o_far[a] = r->o[a][0];
     }
+    p->one_start = 1;
     return 1;
 }
 
@@ -634,7 +697,7 @@ void rt__scene_closest_packet(const rt_scene *s, const rt_ray *rays, int n, int 
         out[i].object = NULL;
         out[i].is_boolean = 0;
     }
-    loose_test(s, rays, n, &r, out, tr);
+    loose_test(s, rays, n, &r, p.one_start ? grid_extent(&r, n, grid_w) : -1, out, tr);
     for (i = 0; i < n; i++)
         r.best[i] = out[i].hit.t;
     /* front to back as in rt__scene_closest_skip, with the packet's entry
