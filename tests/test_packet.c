@@ -1,6 +1,7 @@
 /* Packets of rays from one start point (rt__scene_closest_packet) must find
  * exactly the hits that one-by-one traversal finds. */
 #include <stdlib.h>
+#include <string.h>
 #include "random_scene.h"
 #include "scene/scene.h"
 #include "scene/trace.h"
@@ -245,6 +246,53 @@ static void sphere_packet_roots_are_the_one_ray_roots(void **state)
 /* Generic rays for the plane-time tests: components of every scale from
  * 1e-8 to 1e8, and about one in twelve replaced by one of the `nodd` odd
  * values (zeros, subnormals, huge, or non-finite ones). */
+/* rt__sphere_packet_roots_one (rays from one start point, the generic
+ * start formed once) gives rt__sphere_packet_roots' doubles, bit for bit,
+ * lane by lane: starts far from, near and inside spheres of every scale,
+ * directions toward them and anywhere (zero components too). */
+static void sphere_packet_roots_from_one_start_are_the_many_start_roots(void **state)
+{
+    enum { N = 61 };   /* not a multiple of a vector width: the loops' tails too */
+    double o[3][N], d[3][N], st[N], r0[N], r1[N], st1[N], q0[N], q1[N];
+    const double *const op[3] = { o[0], o[1], o[2] };
+    const double *const dp[3] = { d[0], d[1], d[2] };
+    long states[3] = { 0, 0, 0 }, round;
+    (void)state;
+    for (round = 0; round < 4000; round++) {
+        double scale = pow(10.0, uniform(-6, 6)), t[3], start[3], gs[3], cc, k = 1.0 / scale;
+        double away = round % 4 == 0 ? uniform(0.5, 1.5) : uniform(0, 30);
+        int i, a;
+        for (a = 0; a < 3; a++) {
+            t[a] = uniform(-10, 10);
+            start[a] = t[a] + scale * away * uniform(-1, 1);
+        }
+        for (i = 0; i < N; i++) {
+            for (a = 0; a < 3; a++) {
+                o[a][i] = start[a];
+                d[a][i] = i % 2 ? t[a] - start[a] + scale * uniform(-1.5, 1.5)
+                                : uniform(-1, 1) * uniform(1e-3, 1e3);
+            }
+            if (i % 9 == 0)
+                d[i % 3][i] = 0;
+        }
+        rt__sphere_packet_roots(N, op, dp, t, k, st, r0, r1);
+        cc = rt__sphere_generic_start(start, t, k, gs);
+        rt__sphere_packet_roots_one(N, gs, cc, dp, k, st1, q0, q1);
+        assert_memory_equal(st, st1, sizeof st);
+        for (i = 0; i < N; i++) {
+            if (st[i] != 1)
+                continue;   /* a miss's or another path's roots are not used */
+            if (memcmp(&r0[i], &q0[i], sizeof r0[i]) != 0 ||
+                memcmp(&r1[i], &q1[i], sizeof r1[i]) != 0)
+                fail_msg("round %ld ray %d: roots %.17g %.17g, one start %.17g %.17g", round, i,
+                         r0[i], r1[i], q0[i], q1[i]);
+        }
+        for (i = 0; i < N; i++)
+            states[(int)st[i]]++;
+    }
+    assert_true(states[0] > 10000 && states[1] > 10000 && states[2] > 1000);
+}
+
 static void plane_test_rays(double s[3][RT_PACKET_MAX], double c[3][RT_PACKET_MAX], int n,
                             long round, const double *odd, size_t nodd)
 {
@@ -369,13 +417,11 @@ static void packets_over_a_floor_with_overflowing_generic_rays_match_one_by_one(
  * a translated floor (the loose planes' vector times, general and
  * similarity CTM): camera-like packets and feelers, against one ray at a
  * time. */
-static void packets_over_similar_spheres_and_floors_match_one_by_one(void **state)
+static rt_scene *similar_spheres_scene(void)
 {
     rt_scene *s = NULL;
     rt_material glass;
-    long hits = 0;
-    int i, k;
-    (void)state;
+    int i;
     rt_material_init(&glass);
     glass.transparency = rt_color_make(0.9, 0.8, 0.7);
     assert_int_equal(rt_scene_create(&s), RT_OK);
@@ -400,6 +446,15 @@ static void packets_over_similar_spheres_and_floors_match_one_by_one(void **stat
         assert_int_equal(rt_scene_add_object(s, p), RT_OK);
     }
     assert_int_equal(rt_scene_commit(s), RT_OK);
+    return s;
+}
+
+static void packets_over_similar_spheres_and_floors_match_one_by_one(void **state)
+{
+    rt_scene *s = similar_spheres_scene();
+    long hits = 0;
+    int i, k;
+    (void)state;
     for (k = 0; k < 2000; k++) {
         rt_ray rays[RT_PACKET_MAX];
         const rt_object *skip[RT_PACKET_MAX];
@@ -500,6 +555,60 @@ static void camera_grids_have_their_extremes_at_the_corners(void **state)
     rt_scene_destroy(s);
 }
 
+/* The hits of camera grid packets (rt__scene_closest_packet with grid_w:
+ * one start point, the leaves' slab tests and the similarity spheres'
+ * roots formed from it once) and of one ray at a time, field by field:
+ * cameras inside and outside a cloud of spheres, grids of 8×8 and smaller
+ * at the image's edges. */
+static void camera_grids_over_similar_spheres_match_one_by_one(void **state)
+{
+    rt_scene *s = similar_spheres_scene();
+    long hits = 0, sphere_hits = 0, round;
+    (void)state;
+    for (round = 0; round < 60; round++) {
+        rt_camera cam;
+        rt__camera_frame f;
+        int width = 60 + (int)uniform(0, 100), height = 40 + (int)uniform(0, 80), P = 8, qx, qy;
+        double far = round % 2 ? 15 : 80;
+        rt_vec3 eye = rt_vec3_make(uniform(-far, far), uniform(-far, far), uniform(-far, far));
+        rt_vec3 look = rt_vec3_make(uniform(-5, 5), uniform(-5, 5), uniform(-5, 5));
+        assert_int_equal(rt_camera_look_at(&cam, eye, look, rt_vec3_make(0, 1, 0),
+                                           uniform(10, 90), (double)width / height), RT_OK);
+        rt__camera_prepare(&cam, width, height, &f);
+        for (qy = 0; qy < height; qy += P)
+            for (qx = 0; qx < width; qx += P) {
+                rt_ray rays[RT_PACKET_MAX];
+                rt__closest got[RT_PACKET_MAX];
+                int found[RT_PACKET_MAX], n = 0, w = 0, bx, by, i;
+                rt__trace tr;
+                for (by = qy; by < qy + P && by < height; by++)
+                    for (bx = qx, w = 0; bx < qx + P && bx < width; bx++, w++)
+                        rays[n++] = rt__camera_frame_ray(&f, bx + 0.5, by + 0.5);
+                rt__trace_init(&tr);
+                rt__scene_closest_packet(s, rays, n, w, got, found, &tr);
+                for (i = 0; i < n; i++) {
+                    rt__closest want;
+                    int f1 = rt__scene_closest_deferred(s, &rays[i], &want, &tr);
+                    assert_int_equal(found[i], f1);
+                    if (!f1)
+                        continue;
+                    if (got[i].hit.t != want.hit.t || got[i].object != want.object)
+                        fail_msg("round %ld ray %d: t %.17g, one by one %.17g", round, i,
+                                 got[i].hit.t, want.hit.t);
+                    assert_int_equal(got[i].hit.is_entering, want.hit.is_entering);
+                    assert_true(got[i].hit.normal.x == want.hit.normal.x &&
+                                got[i].hit.normal.y == want.hit.normal.y &&
+                                got[i].hit.normal.z == want.hit.normal.z);
+                    hits++;
+                    sphere_hits += got[i].object->kind == RT_SHAPE_SPHERE;
+                }
+                rt__trace_release(&tr);
+            }
+    }
+    assert_true(hits > 100000 && sphere_hits > 50000);
+    rt_scene_destroy(s);
+}
+
 /* The same floors seen by a camera's 8×8 grids (rt__scene_closest_packet
  * with grid_w: the packet's extent from its corner rays decides whether
  * the floors' z components alone may be used). */
@@ -551,11 +660,13 @@ int main(void)
         cmocka_unit_test(packets_with_axis_aligned_or_diverging_rays_fall_back_exactly),
         cmocka_unit_test(shadow_packets_match_one_feeler_at_a_time_bit_for_bit),
         cmocka_unit_test(sphere_packet_roots_are_the_one_ray_roots),
+        cmocka_unit_test(sphere_packet_roots_from_one_start_are_the_many_start_roots),
         cmocka_unit_test(plane_times_match_one_ray_at_a_time),
         cmocka_unit_test(finite_plane_times_match_one_ray_at_a_time),
         cmocka_unit_test(packets_over_a_floor_with_overflowing_generic_rays_match_one_by_one),
         cmocka_unit_test(packets_over_similar_spheres_and_floors_match_one_by_one),
         cmocka_unit_test(camera_grids_have_their_extremes_at_the_corners),
+        cmocka_unit_test(camera_grids_over_similar_spheres_match_one_by_one),
         cmocka_unit_test(camera_grids_over_a_floor_with_overflowing_generic_rays_match_one_by_one),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

@@ -396,6 +396,13 @@ static RT_VECTOR_CLONES void sphere_roots(int n, const double *const o[3],
     rt__sphere_packet_roots(n, o, d, t, k, state, t0, t1);
 }
 
+static RT_VECTOR_CLONES void sphere_roots_one(int n, const double s[3], double cc,
+                                              const double *const d[3], double k,
+                                              double *state, double *t0, double *t1)
+{
+    rt__sphere_packet_roots_one(n, s, cc, d, k, state, t0, t1);
+}
+
 static RT_VECTOR_CLONES void plane_times(int n, const double *const s[3],
                                          const double *const c[3], double *t)
 {
@@ -563,11 +570,28 @@ static int gather(const packet_rays *r, const int *idx, int m, double go[3][RT_P
     return 1;
 }
 
+/* The directions of the rays idx[0..m) of r, side by side in gd; returns
+ * 1. */
+static int gather_dirs(const packet_rays *r, const int *idx, int m,
+                       double gd[3][RT_PACKET_MAX])
+{
+    int j, a;
+    for (j = 0; j < m; j++)
+        for (a = 0; a < 3; a++)
+            gd[a][j] = r->d[a][idx[j]];
+    return 1;
+}
+
 /* Below this many rays entering a leaf, its spheres are tested ray by ray
  * without the all-rays roots (gathering the rays costs about what the
  * vector loop saves).  Flat: 1, 4 and 8 gave 329.6, 329.5 and 331.1 M
  * instructions (callgrind, 10^4 spheres, 960x540 primary rays). */
 #define RT_PACKET_FILTER_MIN 4
+/* The same for rays from one start point (only their directions are
+ * gathered): 1, 2 and 4 gave 212.5, 212.3 and 212.8 M instructions at
+ * 10^4 and 550.2, 548.8 and 555.8 M at 10^6 (rt_render alone, callgrind,
+ * 960x540 primary rays). */
+#define RT_PACKET_FILTER_MIN_ONE 2
 
 /* The closest-hit tests of leaf nd for the m rays idx[0..m) that enter it.
  * For a sphere placed by a similarity (most objects of big scenes) the
@@ -576,9 +600,9 @@ static int gather(const packet_rays *r, const int *idx, int m, double go[3][RT_P
  * other paths are tested one by one.  Every ray meets the leaf's objects in
  * the order one ray alone would.  Returns whether some ray's best time
  * changed. */
-static int leaf_test(const rt_scene *s, const rt__bvh_node *nd, const rt_ray *rays,
-                      const int *idx, int m, packet_rays *r, rt__closest *out,
-                      rt__trace *tr)
+static int leaf_test(const rt_scene *s, const rt__bvh_node *nd, const packet *p,
+                     const rt_ray *rays, const int *idx, int m, packet_rays *r,
+                     rt__closest *out, rt__trace *tr)
 {
     double go[3][RT_PACKET_MAX], gd[3][RT_PACKET_MAX];
     const double *const o[3] = { go[0], go[1], go[2] };
@@ -588,15 +612,27 @@ static int leaf_test(const rt_scene *s, const rt__bvh_node *nd, const rt_ray *ra
     uint32_t k;
     for (k = 0; k < nd->count; k++) {
         const rt_object *obj = s->bvh_objects[nd->index + k];
-        if (obj->kind == RT_SHAPE_SPHERE && !obj->general && m >= RT_PACKET_FILTER_MIN) {
-            if (!gathered)
-                gathered = gather(r, idx, m, go, gd);
-            sphere_roots(m, o, d, obj->x.sim.t, obj->x.sim.inv_s, state, t0, t1);
+        if (obj->kind == RT_SHAPE_SPHERE && !obj->general &&
+            m >= (p->one_start ? RT_PACKET_FILTER_MIN_ONE : RT_PACKET_FILTER_MIN)) {
+            if (p->one_start) {
+                /* one start point: only the directions are gathered */
+                double gs[3], cc;
+                if (!gathered)
+                    gathered = gather_dirs(r, idx, m, gd);
+                cc = rt__sphere_generic_start(p->o_near, obj->x.sim.t, obj->x.sim.inv_s, gs);
+                sphere_roots_one(m, gs, cc, d, obj->x.sim.inv_s, state, t0, t1);
+            } else {
+                if (!gathered)
+                    gathered = gather(r, idx, m, go, gd);
+                sphere_roots(m, o, d, obj->x.sim.t, obj->x.sim.inv_s, state, t0, t1);
+            }
             for (j = 0; j < m; j++) {
                 int i = idx[j];
                 double t;
                 if (state[j] == 2) {       /* rt__sphere_roots' other paths */
                     rt__closest_test(obj, &rays[i], tr, &out[i]);
+                    changed |= out[i].hit.t != r->best[i];
+                    r->best[i] = out[i].hit.t;
                     continue;
                 }
                 /* what rt__closest_test does with the roots */
@@ -610,16 +646,18 @@ static int leaf_test(const rt_scene *s, const rt__bvh_node *nd, const rt_ray *ra
                     out[i].hit.normal = rt_ray_at(&g, t);
                     out[i].object = obj;
                     out[i].is_boolean = 0;
+                    r->best[i] = t;
+                    changed = 1;
                 }
             }
         } else {
-            for (j = 0; j < m; j++)
-                rt__closest_test(obj, &rays[idx[j]], tr, &out[idx[j]]);
+            for (j = 0; j < m; j++) {
+                int i = idx[j];
+                rt__closest_test(obj, &rays[i], tr, &out[i]);
+                changed |= out[i].hit.t != r->best[i];
+                r->best[i] = out[i].hit.t;
+            }
         }
-    }
-    for (j = 0; j < m; j++) {
-        changed |= out[idx[j]].hit.t != r->best[idx[j]];
-        r->best[idx[j]] = out[idx[j]].hit.t;
     }
     return changed;
 }
@@ -708,7 +746,7 @@ void rt__scene_closest_packet(const rt_scene *s, const rt_ray *rays, int n, int 
             const rt__bvh_node *nd = &nodes[node];
             if (nd->count > 0) {
                 int m = leaf_enter(nd, &p, &r, n, idx);
-                if (leaf_test(s, nd, rays, idx, m, &r, out, tr))
+                if (leaf_test(s, nd, &p, rays, idx, m, &r, out, tr))
                     tmax = farthest_best(&r, n);
             } else {
                 double tc[2];

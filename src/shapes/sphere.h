@@ -55,6 +55,52 @@ RT_INTERNAL int rt__sphere_roots(const rt_ray *ray, double *t0, double *t1);
  * root and the divisions, as selects must (a miss's lane raises "invalid";
  * rt makes no promise about floating-point flags).  The outputs are
  * restrict: with three of them gcc 12 exceeds its alias checks. */
+/* One lane of rt__sphere_packet_roots: the generic start s and direction
+ * c of a ray, cc = |s|² − 1 as the loop forms it; the state and roots as
+ * there.  Inline, so that each loop below vectorizes it (returned by
+ * value: through pointers the loops' restrict outputs would be lost). */
+typedef struct rt__sphere_lane {
+    double state, t0, t1;
+} rt__sphere_lane;
+
+static inline rt__sphere_lane rt__sphere_lane_roots(double sx, double sy, double sz, double cc,
+                                                    double cx, double cy, double cz)
+{
+    rt__sphere_lane r;
+    /* sphere_roots_fast, operation by operation */
+    double a = cx * cx + cy * cy + cz * cz;
+    double wx = sy * cz - sz * cy, wy = sz * cx - sx * cz, wz = sx * cy - sy * cx;
+    double disc = a - (wx * wx + wy * wy + wz * wz);
+    double b = -(sx * cx + sy * cy + sz * cz);
+    double st = 1, ms, fb, q, u, v, lo, hi, lo2;
+    st = a >= RT_DIR_NORM2_MIN ? st : 2;
+    st = a <= RT_DIR_NORM2_MAX ? st : 2;
+    st = cx != 0 ? st : 2;
+    st = cy != 0 ? st : 2;
+    st = cz != 0 ? st : 2;
+    st = fabs(disc) < RT_SPHERE_CROSS_BAND * a ? 2 : st;
+    st = disc == -HUGE_VAL ? 2 : st;
+    ms = disc >= 0 ? st : 0;                   /* the miss exit */
+    st = st == 1 ? ms : st;
+    ms = cc <= DBL_MAX ? st : 2;
+    ms = fabs(cc) < RT_SPHERE_NEAR_SURFACE ? 2 : ms;
+    st = st == 1 ? ms : st;
+    fb = fabs(b);
+    q = fb + sqrt(disc);
+    ms = q == 0 ? 2 : st;
+    st = st == 1 ? ms : st;
+    u = cc / q;
+    v = q / a;
+    lo = b < 0 ? -v : u;                       /* by the sign of b */
+    hi = b < 0 ? -u : v;
+    lo2 = lo > hi ? hi : lo;                   /* only by rounding at tangency */
+    hi = lo > hi ? lo : hi;
+    r.state = st;
+    r.t0 = lo2;
+    r.t1 = hi;
+    return r;
+}
+
 static inline void rt__sphere_packet_roots(int n, const double *const o[3],
                                            const double *const d[3], const double t[3],
                                            double k, double *restrict state,
@@ -64,40 +110,44 @@ static inline void rt__sphere_packet_roots(int n, const double *const o[3],
     const double tx = t[0], ty = t[1], tz = t[2];
     int i;
     for (i = 0; i < n; i++) {
-        /* sphere_roots_fast, operation by operation */
         double sx = (ox[i] - tx) * k, sy = (oy[i] - ty) * k, sz = (oz[i] - tz) * k;
-        double cx = dx[i] * k, cy = dy[i] * k, cz = dz[i] * k;
-        double a = cx * cx + cy * cy + cz * cz;
-        double wx = sy * cz - sz * cy, wy = sz * cx - sx * cz, wz = sx * cy - sy * cx;
-        double disc = a - (wx * wx + wy * wy + wz * wz);
-        double b = -(sx * cx + sy * cy + sz * cz);
         double cc = (sx * sx + sy * sy + sz * sz) - 1.0;
-        double st = 1, ms, fb, q, u, v, lo, hi, lo2;
-        st = a >= RT_DIR_NORM2_MIN ? st : 2;
-        st = a <= RT_DIR_NORM2_MAX ? st : 2;
-        st = cx != 0 ? st : 2;
-        st = cy != 0 ? st : 2;
-        st = cz != 0 ? st : 2;
-        st = fabs(disc) < RT_SPHERE_CROSS_BAND * a ? 2 : st;
-        st = disc == -HUGE_VAL ? 2 : st;
-        ms = disc >= 0 ? st : 0;                   /* the miss exit */
-        st = st == 1 ? ms : st;
-        ms = cc <= DBL_MAX ? st : 2;
-        ms = fabs(cc) < RT_SPHERE_NEAR_SURFACE ? 2 : ms;
-        st = st == 1 ? ms : st;
-        fb = fabs(b);
-        q = fb + sqrt(disc);
-        ms = q == 0 ? 2 : st;
-        st = st == 1 ? ms : st;
-        u = cc / q;
-        v = q / a;
-        lo = b < 0 ? -v : u;                       /* by the sign of b */
-        hi = b < 0 ? -u : v;
-        lo2 = lo > hi ? hi : lo;                   /* only by rounding at tangency */
-        hi = lo > hi ? lo : hi;
-        state[i] = st;
-        t0[i] = lo2;
-        t1[i] = hi;
+        rt__sphere_lane l = rt__sphere_lane_roots(sx, sy, sz, cc, dx[i] * k, dy[i] * k,
+                                                  dz[i] * k);
+        state[i] = l.state;
+        t0[i] = l.t0;
+        t1[i] = l.t1;
     }
+}
+
+/* rt__sphere_packet_roots for rays that all start at one point o: the
+ * generic start s = (o − t)·k and |s|² − 1 are then the same for every
+ * lane, formed once by the caller as the loop above forms them
+ * (rt__sphere_generic_start). */
+static inline void rt__sphere_packet_roots_one(int n, const double s[3], double cc,
+                                               const double *const d[3], double k,
+                                               double *restrict state, double *restrict t0,
+                                               double *restrict t1)
+{
+    const double *dx = d[0], *dy = d[1], *dz = d[2];
+    const double sx = s[0], sy = s[1], sz = s[2];
+    int i;
+    for (i = 0; i < n; i++) {
+        rt__sphere_lane l = rt__sphere_lane_roots(sx, sy, sz, cc, dx[i] * k, dy[i] * k,
+                                                  dz[i] * k);
+        state[i] = l.state;
+        t0[i] = l.t0;
+        t1[i] = l.t1;
+    }
+}
+
+/* s = (o − t)·k and returns |s|² − 1, as rt__sphere_packet_roots forms them. */
+static inline double rt__sphere_generic_start(const double o[3], const double t[3], double k,
+                                              double s[3])
+{
+    s[0] = (o[0] - t[0]) * k;
+    s[1] = (o[1] - t[1]) * k;
+    s[2] = (o[2] - t[2]) * k;
+    return (s[0] * s[0] + s[1] * s[1] + s[2] * s[2]) - 1.0;
 }
 #endif
