@@ -53,10 +53,14 @@ static double packet_enter(const rt__bvh_node *n, const packet *p, double tmax)
 }
 
 /* packet_enter of the two children of an inner node at once, lane c for
- * child c: the same operations, side by side.  With SSE2 (every x86-64)
- * the lanes are one register's two doubles; the selects are masks, and
- * max/min are MAXPD/MINPD, which return their second operand unless the
- * first is greater (less), as packet_enter's comparisons do. */
+ * child c: the same values, side by side.  With SSE2 (every x86-64) the
+ * lanes are one register's two doubles, and max/min are MAXPD/MINPD,
+ * which return their second operand unless the first is greater (less),
+ * as packet_enter's comparisons do.  The reciprocal packet_enter selects
+ * by the sign of f − o is the one giving the lesser product for tn (the
+ * greater for tf): inv_lo and inv_hi have one sign and rounding is
+ * monotone, so MINPD (MAXPD) of both products is that product (equal
+ * products are the same double; a NaN f − o makes both NaN). */
 #if defined(__SSE2__)
 static inline void packet_enter2(const rt__bvh_node *l, const rt__bvh_node *r, const packet *p,
                           double tmax, double t[2])
@@ -73,11 +77,8 @@ static inline void packet_enter2(const rt__bvh_node *l, const rt__bvh_node *r, c
                                                   _mm_load_ss(&fr[p->far[a]])));
         __m128d dn = _mm_sub_pd(fn, _mm_set1_pd(p->o_near[a]));
         __m128d df = _mm_sub_pd(ff, _mm_set1_pd(p->o_far[a]));
-        __m128d mn = _mm_cmpge_pd(dn, zero), mf = _mm_cmpge_pd(df, zero);
-        __m128d tn = _mm_mul_pd(dn, _mm_or_pd(_mm_and_pd(mn, lo), _mm_andnot_pd(mn, hi)));
-        __m128d tf = _mm_mul_pd(_mm_mul_pd(df, _mm_or_pd(_mm_and_pd(mf, hi),
-                                                          _mm_andnot_pd(mf, lo))),
-                                slack);
+        __m128d tn = _mm_min_pd(_mm_mul_pd(dn, lo), _mm_mul_pd(dn, hi));
+        __m128d tf = _mm_mul_pd(_mm_max_pd(_mm_mul_pd(df, lo), _mm_mul_pd(df, hi)), slack);
         t0 = _mm_max_pd(tn, t0);
         t1 = _mm_min_pd(tf, t1);
     }
