@@ -245,6 +245,23 @@ static RT_VECTOR_CLONES double farthest_best(const packet_rays *r, int n)
     return m[0];
 }
 
+/* Bit i set for each g[i] >= 0, i < n <= 64 (false for NaN).  gcc and
+ * clang do not vectorize the scalar form; SSE2 (every x86-64) compares two
+ * lanes and gathers their verdicts with one MOVMSKPD. */
+static uint64_t nonnegative_bits(const double *g, int n)
+{
+    uint64_t bits = 0;
+    int i = 0;
+#if defined(__SSE2__)
+    const __m128d zero = _mm_setzero_pd();
+    for (; i + 2 <= n; i += 2)
+        bits |= (uint64_t)_mm_movemask_pd(_mm_cmpge_pd(_mm_loadu_pd(g + i), zero)) << i;
+#endif
+    for (; i < n; i++)
+        bits |= (uint64_t)(g[i] >= 0) << i;
+    return bits;
+}
+
 /* Bit i set for each nonzero byte f[i], i < n <= 64.  SSE2 (every x86-64)
  * gathers 16 bytes' top bits with one PMOVMSKB (the bytes are 0 or -1). */
 static uint64_t byte_bits(const signed char *f, int n)
@@ -272,7 +289,7 @@ static RT_VECTOR_CLONES uint64_t leaf_mask(const double fn[3], const double ff[3
                                            const packet_rays *r, int n)
 {
     const double nx = fn[0], ny = fn[1], nz = fn[2], fx = ff[0], fy = ff[1], fz = ff[2];
-    signed char in[RT_PACKET_MAX];  /* verdicts as bytes 0 or -1, for byte_bits */
+    double gap[RT_PACKET_MAX];
     int i;
     for (i = 0; i < n; i++) {       /* selects, not branches */
         double t0 = 0, t1 = r->best[i], tn, tf;
@@ -288,14 +305,17 @@ static RT_VECTOR_CLONES uint64_t leaf_mask(const double fn[3], const double ff[3
         tf = (fz - r->o[2][i]) * r->inv[2][i] * RT_BVH_SLAB_SLACK;
         t0 = tn > t0 ? tn : t0;
         t1 = tf < t1 ? tf : t1;
-        in[i] = (signed char)-(t1 - t0 >= 0);
+        gap[i] = t1 - t0;
     }
-    return byte_bits(in, n);
+    return nonnegative_bits(gap, n);
 }
 
 /* leaf_mask for rays that all start at one point o: f − o is then one
  * number per face for the whole packet, dn[a] = fn[a] − o[a] and
- * df[a] = ff[a] − o[a], the very doubles each lane would form. */
+ * df[a] = ff[a] − o[a], the very doubles each lane would form.  The
+ * verdicts are bytes: for a camera's 64 rays gcc packs them in the vector
+ * loop and PMOVMSKB reads 16 at a time (for the few feelers of a shadow
+ * packet the byte loop stays scalar, so leaf_mask keeps doubles). */
 static RT_VECTOR_CLONES uint64_t leaf_mask_one(const double dn[3], const double df[3],
                                                const packet_rays *r, int n)
 {
