@@ -536,10 +536,11 @@ static RT_VECTOR_CLONES void plane_times_finite(int n, const double *sz, const d
 }
 
 /* The closest-hit tests of the loose objects (unbounded: every ray meets
- * them), each ray in the order one ray alone would test them.  A plane (a
- * scene's floor) is tested for all rays at once: the generic rays formed
- * as rt__object_generic_ray forms them, the times by rt__plane_times. */
-static void loose_test(const rt_scene *s, const rt_ray *rays, int n, const packet_rays *r,
+ * them), each ray in the order one ray alone would test them, from no hit:
+ * out[i] and r->best[i] are set for every ray.  A plane (a scene's floor)
+ * is tested for all rays at once: the generic rays formed as
+ * rt__object_generic_ray forms them, the times by rt__plane_times. */
+static void loose_test(const rt_scene *s, const rt_ray *rays, int n, packet_rays *r,
                        double extent, rt__closest *out, rt__trace *tr)
 {
     double gs[3][RT_PACKET_MAX], gc[3][RT_PACKET_MAX], t[RT_PACKET_MAX];
@@ -551,6 +552,12 @@ static void loose_test(const rt_scene *s, const rt_ray *rays, int n, const packe
     for (k = 0; k < s->loose_count; k++) {
         const rt_object *o = s->loose[k];
         if (o->kind != RT_SHAPE_PLANE) {
+            if (k == 0)
+                for (i = 0; i < n; i++) {
+                    out[i].hit.t = INFINITY;
+                    out[i].object = NULL;
+                    out[i].is_boolean = 0;
+                }
             for (i = 0; i < n; i++)
                 rt__closest_test(o, &rays[i], tr, &out[i]);
             continue;
@@ -565,6 +572,24 @@ static void loose_test(const rt_scene *s, const rt_ray *rays, int n, const packe
             plane_times(n, sp, cp, t);
         }
         tr->stats.shape_tests[RT_SHAPE_PLANE] += (uint64_t)n;
+        if (k == 0) {
+            /* the first object: each ray's time is the plane's or +inf
+             * (what "t < inf" below would leave), set in one pass */
+            for (i = 0; i < n; i++)
+                r->best[i] = t[i] < INFINITY ? t[i] : INFINITY;   /* NaN: no hit */
+            for (i = 0; i < n; i++) {
+                out[i].hit.t = r->best[i];
+                out[i].is_boolean = 0;
+                out[i].object = NULL;
+                if (r->best[i] < INFINITY) {
+                    out[i].hit.is_entering = gc[2][i] < 0;
+                    out[i].hit.surface = 0;
+                    out[i].hit.normal = rt_vec3_make(0, 0, 1);
+                    out[i].object = o;
+                }
+            }
+            continue;
+        }
         for (i = 0; i < n; i++)
             if (t[i] < out[i].hit.t) {      /* false for NaN: no hit */
                 out[i].hit.t = t[i];
@@ -575,6 +600,15 @@ static void loose_test(const rt_scene *s, const rt_ray *rays, int n, const packe
                 out[i].is_boolean = 0;
             }
     }
+    if (s->loose_count == 0)
+        for (i = 0; i < n; i++) {
+            out[i].hit.t = INFINITY;
+            out[i].object = NULL;
+            out[i].is_boolean = 0;
+        }
+    if (s->loose_count != 1 || s->loose[0]->kind != RT_SHAPE_PLANE)
+        for (i = 0; i < n; i++)
+            r->best[i] = out[i].hit.t;
 }
 
 /* The starts and directions of the rays idx[0..m) of r, side by side in
@@ -751,14 +785,7 @@ void rt__scene_closest_packet(const rt_scene *s, const rt_ray *rays, int n, int 
             found[i] = rt__scene_closest_deferred(s, &rays[i], &out[i], tr);
         return;
     }
-    for (i = 0; i < n; i++) {
-        out[i].hit.t = INFINITY;
-        out[i].object = NULL;
-        out[i].is_boolean = 0;
-    }
     loose_test(s, rays, n, &r, p.one_start ? grid_extent(&r, n, grid_w) : -1, out, tr);
-    for (i = 0; i < n; i++)
-        r.best[i] = out[i].hit.t;
     /* front to back as in rt__scene_closest_skip, with the packet's entry
      * times and the farthest of its best hits as the cut-off */
     tmax = farthest_best(&r, n);
