@@ -134,16 +134,14 @@ static RT_VECTOR_CLONES void packet_rays_fill(packet_rays *r, const rt_ray *rays
         r->d[1][i] = rays[i].dir.y;
         r->d[2][i] = rays[i].dir.z;
     }
-    /* three loops, so that gcc 12 vectorizes each (in one it sinks the
-     * division into a branch of the select); ±DBL_MIN stands in for a
-     * tiny component so that no lane divides by 0 */
+    /* two loops, so that gcc 12 vectorizes both (in one it sinks the
+     * division into a branch of the second select); ±DBL_MIN stands in
+     * for a tiny component so that no lane divides by 0 */
     for (a = 0; a < 3; a++) {
         const double *d = r->d[a];
         double *inv = r->inv[a];
         for (i = 0; i < n; i++)
-            inv[i] = fabs(d[i]) >= DBL_MIN ? d[i] : copysign(DBL_MIN, d[i]);
-        for (i = 0; i < n; i++)
-            inv[i] = 1.0 / inv[i];
+            inv[i] = 1.0 / (fabs(d[i]) >= DBL_MIN ? d[i] : copysign(DBL_MIN, d[i]));
         for (i = 0; i < n; i++)
             inv[i] = fabs(d[i]) >= DBL_MIN ? inv[i] : copysign(INFINITY, d[i]);
     }
