@@ -31,7 +31,24 @@ typedef struct packet {
     double inv_lo[3], inv_hi[3];   /* smallest and largest reciprocal        */
     int near[3], far[3];           /* as in rt__bvh_ray, common to all rays */
     int one_start;                 /* every ray starts at o_near (= o_far)   */
+    /* per axis inv_lo, inv_hi, o_near, o_far, each twice: packet_enter2
+     * loads a pair with one MOVUPD instead of broadcasting a double with
+     * two SSE2 instructions (packet_pairs) */
+    double pair[3][4][2];
 } packet;
+
+/* p->pair from the rest of *p. */
+static void packet_pairs(packet *p)
+{
+    int a, k;
+    for (a = 0; a < 3; a++)
+        for (k = 0; k < 2; k++) {
+            p->pair[a][0][k] = p->inv_lo[a];
+            p->pair[a][1][k] = p->inv_hi[a];
+            p->pair[a][2][k] = p->o_near[a];
+            p->pair[a][3][k] = p->o_far[a];
+        }
+}
 
 
 /* Entry time of the packet into node n over [0, tmax], or +inf when no ray
@@ -70,13 +87,13 @@ static inline void packet_enter2(const rt__bvh_node *l, const rt__bvh_node *r, c
     __m128d t0 = zero, t1 = _mm_set1_pd(tmax);
     int a;
     for (a = 0; a < 3; a++) {
-        const __m128d lo = _mm_set1_pd(p->inv_lo[a]), hi = _mm_set1_pd(p->inv_hi[a]);
+        const __m128d lo = _mm_loadu_pd(p->pair[a][0]), hi = _mm_loadu_pd(p->pair[a][1]);
         __m128d fn = _mm_cvtps_pd(_mm_unpacklo_ps(_mm_load_ss(&fl[p->near[a]]),
                                                   _mm_load_ss(&fr[p->near[a]])));
         __m128d ff = _mm_cvtps_pd(_mm_unpacklo_ps(_mm_load_ss(&fl[p->far[a]]),
                                                   _mm_load_ss(&fr[p->far[a]])));
-        __m128d dn = _mm_sub_pd(fn, _mm_set1_pd(p->o_near[a]));
-        __m128d df = _mm_sub_pd(ff, _mm_set1_pd(p->o_far[a]));
+        __m128d dn = _mm_sub_pd(fn, _mm_loadu_pd(p->pair[a][2]));
+        __m128d df = _mm_sub_pd(ff, _mm_loadu_pd(p->pair[a][3]));
         __m128d tn = _mm_min_pd(_mm_mul_pd(dn, lo), _mm_mul_pd(dn, hi));
         __m128d tf = _mm_mul_pd(_mm_max_pd(_mm_mul_pd(df, lo), _mm_mul_pd(df, hi)), slack);
         t0 = _mm_max_pd(tn, t0);
@@ -200,6 +217,7 @@ static int packet_make(packet *p, const packet_rays *r, int n)
         p->o_far[a] = pos ? olo : ohi;
     }
     p->one_start = 0;
+    packet_pairs(p);
     return 1;
 }
 
@@ -667,9 +685,10 @@ static int leaf_test(const rt_scene *s, const rt__bvh_node *nd, const packet *p,
         const rt_object *obj = s->bvh_objects[nd->index + k];
         if (obj->kind == RT_SHAPE_SPHERE && !obj->general &&
             m >= (p->one_start ? RT_PACKET_FILTER_MIN_ONE : RT_PACKET_FILTER_MIN)) {
+            double gs[3];                  /* the generic start, one start point */
             if (p->one_start) {
                 /* one start point: only the directions are gathered */
-                double gs[3], cc;
+                double cc;
                 if (!gathered)
                     gathered = gather_dirs(r, idx, m, gd);
                 cc = rt__sphere_generic_start(p->o_near, obj->x.sim.t, obj->x.sim.inv_s, gs);
@@ -692,11 +711,18 @@ static int leaf_test(const rt_scene *s, const rt__bvh_node *nd, const packet *p,
                 tr->stats.shape_tests[RT_SHAPE_SPHERE]++;
                 t = t0[j] > 0 ? t0[j] : t1[j];
                 if (state[j] == 1 && t > 0 && t < out[i].hit.t) {
-                    rt_ray g = rt__object_generic_ray(obj, &rays[i]);
                     out[i].hit.t = t;
                     out[i].hit.is_entering = t0[j] > 0;
                     out[i].hit.surface = 0;
-                    out[i].hit.normal = rt_ray_at(&g, t);
+                    if (p->one_start) {    /* rt_ray_at of the generic ray, as below */
+                        const double k = obj->x.sim.inv_s;
+                        out[i].hit.normal = rt_vec3_make(gs[0] + t * (gd[0][j] * k),
+                                                         gs[1] + t * (gd[1][j] * k),
+                                                         gs[2] + t * (gd[2][j] * k));
+                    } else {
+                        rt_ray g = rt__object_generic_ray(obj, &rays[i]);
+                        out[i].hit.normal = rt_ray_at(&g, t);
+                    }
                     out[i].object = obj;
                     out[i].is_boolean = 0;
                     r->best[i] = t;
@@ -756,6 +782,7 @@ static int packet_make_grid(packet *p, const packet_rays *r, int n, int grid_w)
         p->o_far[a] = r->o[a][0];
     }
     p->one_start = 1;
+    packet_pairs(p);
     return 1;
 }
 
