@@ -819,7 +819,9 @@ void rt__scene_closest_packet(const rt_scene *s, const rt_ray *rays, int n, int 
             const rt__bvh_node *nd = &nodes[node];
             if (nd->count > 0) {
                 int m = leaf_enter(nd, &p, &r, n, idx);
-                if (leaf_test(s, nd, &p, rays, idx, m, &r, out, tr))
+                /* no ray enters it (40 % of the leaves visited at 10^6):
+                 * its objects are not even read */
+                if (m > 0 && leaf_test(s, nd, &p, rays, idx, m, &r, out, tr))
                     tmax = farthest_best(&r, n);
             } else {
                 double tc[2];
