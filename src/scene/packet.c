@@ -50,7 +50,6 @@ static void packet_pairs(packet *p)
         }
 }
 
-
 /* Entry time of the packet into node n over [0, tmax], or +inf when no ray
  * of the packet can meet it (see the top of the file). */
 static double packet_enter(const rt__bvh_node *n, const packet *p, double tmax)
