@@ -30,7 +30,25 @@ typedef struct packet {
                                       tn, the greatest tf                   */
     double inv_lo[3], inv_hi[3];   /* smallest and largest reciprocal        */
     int near[3], far[3];           /* as in rt__bvh_ray, common to all rays */
+    int one_start;                 /* every ray starts at o_near (= o_far)   */
+    /* per axis inv_lo, inv_hi, o_near, o_far, each twice: packet_enter2
+     * loads a pair with one MOVUPD instead of broadcasting a double with
+     * two SSE2 instructions (packet_pairs) */
+    double pair[3][4][2];
 } packet;
+
+/* p->pair from the rest of *p. */
+static void packet_pairs(packet *p)
+{
+    int a, k;
+    for (a = 0; a < 3; a++)
+        for (k = 0; k < 2; k++) {
+            p->pair[a][0][k] = p->inv_lo[a];
+            p->pair[a][1][k] = p->inv_hi[a];
+            p->pair[a][2][k] = p->o_near[a];
+            p->pair[a][3][k] = p->o_far[a];
+        }
+}
 
 /* Entry time of the packet into node n over [0, tmax], or +inf when no ray
  * of the packet can meet it (see the top of the file). */
@@ -51,10 +69,14 @@ static double packet_enter(const rt__bvh_node *n, const packet *p, double tmax)
 }
 
 /* packet_enter of the two children of an inner node at once, lane c for
- * child c: the same operations, side by side.  With SSE2 (every x86-64)
- * the lanes are one register's two doubles; the selects are masks, and
- * max/min are MAXPD/MINPD, which return their second operand unless the
- * first is greater (less), as packet_enter's comparisons do. */
+ * child c: the same values, side by side.  With SSE2 (every x86-64) the
+ * lanes are one register's two doubles, and max/min are MAXPD/MINPD,
+ * which return their second operand unless the first is greater (less),
+ * as packet_enter's comparisons do.  The reciprocal packet_enter selects
+ * by the sign of f − o is the one giving the lesser product for tn (the
+ * greater for tf): inv_lo and inv_hi have one sign and rounding is
+ * monotone, so MINPD (MAXPD) of both products is that product (equal
+ * products are the same double; a NaN f − o makes both NaN). */
 #if defined(__SSE2__)
 static inline void packet_enter2(const rt__bvh_node *l, const rt__bvh_node *r, const packet *p,
                           double tmax, double t[2])
@@ -64,18 +86,15 @@ static inline void packet_enter2(const rt__bvh_node *l, const rt__bvh_node *r, c
     __m128d t0 = zero, t1 = _mm_set1_pd(tmax);
     int a;
     for (a = 0; a < 3; a++) {
-        const __m128d lo = _mm_set1_pd(p->inv_lo[a]), hi = _mm_set1_pd(p->inv_hi[a]);
+        const __m128d lo = _mm_loadu_pd(p->pair[a][0]), hi = _mm_loadu_pd(p->pair[a][1]);
         __m128d fn = _mm_cvtps_pd(_mm_unpacklo_ps(_mm_load_ss(&fl[p->near[a]]),
                                                   _mm_load_ss(&fr[p->near[a]])));
         __m128d ff = _mm_cvtps_pd(_mm_unpacklo_ps(_mm_load_ss(&fl[p->far[a]]),
                                                   _mm_load_ss(&fr[p->far[a]])));
-        __m128d dn = _mm_sub_pd(fn, _mm_set1_pd(p->o_near[a]));
-        __m128d df = _mm_sub_pd(ff, _mm_set1_pd(p->o_far[a]));
-        __m128d mn = _mm_cmpge_pd(dn, zero), mf = _mm_cmpge_pd(df, zero);
-        __m128d tn = _mm_mul_pd(dn, _mm_or_pd(_mm_and_pd(mn, lo), _mm_andnot_pd(mn, hi)));
-        __m128d tf = _mm_mul_pd(_mm_mul_pd(df, _mm_or_pd(_mm_and_pd(mf, hi),
-                                                          _mm_andnot_pd(mf, lo))),
-                                slack);
+        __m128d dn = _mm_sub_pd(fn, _mm_loadu_pd(p->pair[a][2]));
+        __m128d df = _mm_sub_pd(ff, _mm_loadu_pd(p->pair[a][3]));
+        __m128d tn = _mm_min_pd(_mm_mul_pd(dn, lo), _mm_mul_pd(dn, hi));
+        __m128d tf = _mm_mul_pd(_mm_max_pd(_mm_mul_pd(df, lo), _mm_mul_pd(df, hi)), slack);
         t0 = _mm_max_pd(tn, t0);
         t1 = _mm_min_pd(tf, t1);
     }
@@ -131,16 +150,14 @@ static RT_VECTOR_CLONES void packet_rays_fill(packet_rays *r, const rt_ray *rays
         r->d[1][i] = rays[i].dir.y;
         r->d[2][i] = rays[i].dir.z;
     }
-    /* three loops, so that gcc 12 vectorizes each (in one it sinks the
-     * division into a branch of the select); ±DBL_MIN stands in for a
-     * tiny component so that no lane divides by 0 */
+    /* two loops, so that gcc 12 vectorizes both (in one it sinks the
+     * division into a branch of the second select); ±DBL_MIN stands in
+     * for a tiny component so that no lane divides by 0 */
     for (a = 0; a < 3; a++) {
         const double *d = r->d[a];
         double *inv = r->inv[a];
         for (i = 0; i < n; i++)
-            inv[i] = fabs(d[i]) >= DBL_MIN ? d[i] : copysign(DBL_MIN, d[i]);
-        for (i = 0; i < n; i++)
-            inv[i] = 1.0 / inv[i];
+            inv[i] = 1.0 / (fabs(d[i]) >= DBL_MIN ? d[i] : copysign(DBL_MIN, d[i]));
         for (i = 0; i < n; i++)
             inv[i] = fabs(d[i]) >= DBL_MIN ? inv[i] : copysign(INFINITY, d[i]);
     }
@@ -198,6 +215,8 @@ static int packet_make(packet *p, const packet_rays *r, int n)
         p->o_near[a] = pos ? ohi : olo;
         p->o_far[a] = pos ? olo : ohi;
     }
+    p->one_start = 0;
+    packet_pairs(p);
     return 1;
 }
 
@@ -258,6 +277,22 @@ static uint64_t nonnegative_bits(const double *g, int n)
     return bits;
 }
 
+/* Bit i set for each nonzero byte f[i], i < n <= 64.  SSE2 (every x86-64)
+ * gathers 16 bytes' top bits with one PMOVMSKB (the bytes are 0 or -1). */
+static uint64_t byte_bits(const signed char *f, int n)
+{
+    uint64_t bits = 0;
+    int i = 0;
+#if defined(__SSE2__)
+    for (; i + 16 <= n; i += 16)
+        bits |= (uint64_t)(unsigned)_mm_movemask_epi8(
+                    _mm_loadu_si128((const __m128i *)(const void *)(f + i))) << i;
+#endif
+    for (; i < n; i++)
+        bits |= (uint64_t)(f[i] != 0) << i;
+    return bits;
+}
+
 /* Bit i of the result is set exactly when ray i's own slab test of the box
  * with near faces fn and far faces ff meets it (rt__bvh_enter over
  * [0, best]: the same operations, with the face order common to the
@@ -290,6 +325,38 @@ static RT_VECTOR_CLONES uint64_t leaf_mask(const double fn[3], const double ff[3
     return nonnegative_bits(gap, n);
 }
 
+/* leaf_mask for rays that all start at one point o: f − o is then one
+ * number per face for the whole packet, dn[a] = fn[a] − o[a] and
+ * df[a] = ff[a] − o[a], the very doubles each lane would form.  The
+ * verdicts are bytes: for a camera's 64 rays gcc packs them in the vector
+ * loop and PMOVMSKB reads 16 at a time (for the few feelers of a shadow
+ * packet the byte loop stays scalar, so leaf_mask keeps doubles). */
+static RT_VECTOR_CLONES uint64_t leaf_mask_one(const double dn[3], const double df[3],
+                                               const packet_rays *r, int n)
+{
+    const double nx = dn[0], ny = dn[1], nz = dn[2], fx = df[0], fy = df[1], fz = df[2];
+    const double *ix = r->inv[0], *iy = r->inv[1], *iz = r->inv[2], *best = r->best;
+    signed char in[RT_PACKET_MAX];  /* verdicts as bytes 0 or -1, for byte_bits */
+    int i;
+    for (i = 0; i < n; i++) {       /* leaf_mask's operations, f − o hoisted */
+        double t0 = 0, t1 = best[i], tn, tf;
+        tn = nx * ix[i];
+        tf = fx * ix[i] * RT_BVH_SLAB_SLACK;
+        t0 = tn > t0 ? tn : t0;
+        t1 = tf < t1 ? tf : t1;
+        tn = ny * iy[i];
+        tf = fy * iy[i] * RT_BVH_SLAB_SLACK;
+        t0 = tn > t0 ? tn : t0;
+        t1 = tf < t1 ? tf : t1;
+        tn = nz * iz[i];
+        tf = fz * iz[i] * RT_BVH_SLAB_SLACK;
+        t0 = tn > t0 ? tn : t0;
+        t1 = tf < t1 ? tf : t1;
+        in[i] = (signed char)-(t1 - t0 >= 0);
+    }
+    return byte_bits(in, n);
+}
+
 /* The index of the lowest set bit of a nonzero b. */
 static int lowest_bit(uint64_t b)
 {
@@ -316,7 +383,16 @@ static int leaf_enter(const rt__bvh_node *nd, const packet *p, const packet_rays
         fn[i] = f[p->near[i]];
         ff[i] = f[p->far[i]];
     }
-    for (bits = leaf_mask(fn, ff, r, n); bits != 0; bits &= bits - 1)
+    if (p->one_start) {
+        for (i = 0; i < 3; i++) {
+            fn[i] -= p->o_near[i];
+            ff[i] -= p->o_near[i];
+        }
+        bits = leaf_mask_one(fn, ff, r, n);
+    } else {
+        bits = leaf_mask(fn, ff, r, n);
+    }
+    for (; bits != 0; bits &= bits - 1)
         idx[m++] = lowest_bit(bits);
     return m;
 }
@@ -356,6 +432,13 @@ static RT_VECTOR_CLONES void sphere_roots(int n, const double *const o[3],
     rt__sphere_packet_roots(n, o, d, t, k, state, t0, t1);
 }
 
+static RT_VECTOR_CLONES void sphere_roots_one(int n, const double s[3], double cc,
+                                              const double *const d[3], double k,
+                                              double *state, double *t0, double *t1)
+{
+    rt__sphere_packet_roots_one(n, s, cc, d, k, state, t0, t1);
+}
+
 static RT_VECTOR_CLONES void plane_times(int n, const double *const s[3],
                                          const double *const c[3], double *t)
 {
@@ -390,6 +473,28 @@ static RT_VECTOR_CLONES double packet_extent(const packet_rays *r, int n)
     for (k = 1; k < 8; k++)
         m[0] = m[k] > m[0] ? m[k] : m[0];
     return m[0];
+}
+
+/* packet_extent of a camera grid (see rt__scene_closest_packet) that
+ * packet_make_grid accepted: one start point, not NaN, and every direction
+ * component between those of the four corner rays, whose largest
+ * magnitude is then the grid's (a NaN corner component counts as
+ * infinite, as in packet_extent). */
+static double grid_extent(const packet_rays *r, int n, int grid_w)
+{
+    const int corner[4] = { 0, grid_w - 1, n - grid_w, n - 1 };
+    double e = 0;
+    int a, k;
+    for (a = 0; a < 3; a++) {
+        double v = fabs(r->o[a][0]);
+        e = v > e ? v : e;
+        for (k = 0; k < 4; k++) {
+            v = r->d[a][corner[k]];
+            v = v == v ? fabs(v) : INFINITY;
+            e = v > e ? v : e;
+        }
+    }
+    return e;
 }
 
 /* Whether o's generic rays for a packet of extent `ext` (packet_extent)
@@ -446,21 +551,28 @@ static RT_VECTOR_CLONES void plane_times_finite(int n, const double *sz, const d
 }
 
 /* The closest-hit tests of the loose objects (unbounded: every ray meets
- * them), each ray in the order one ray alone would test them.  A plane (a
- * scene's floor) is tested for all rays at once: the generic rays formed
- * as rt__object_generic_ray forms them, the times by rt__plane_times. */
-static void loose_test(const rt_scene *s, const rt_ray *rays, int n, const packet_rays *r,
-                       rt__closest *out, rt__trace *tr)
+ * them), each ray in the order one ray alone would test them, from no hit:
+ * out[i] and r->best[i] are set for every ray.  A plane (a scene's floor)
+ * is tested for all rays at once: the generic rays formed as
+ * rt__object_generic_ray forms them, the times by rt__plane_times. */
+static void loose_test(const rt_scene *s, const rt_ray *rays, int n, packet_rays *r,
+                       double extent, rt__closest *out, rt__trace *tr)
 {
     double gs[3][RT_PACKET_MAX], gc[3][RT_PACKET_MAX], t[RT_PACKET_MAX];
     const double *const sp[3] = { gs[0], gs[1], gs[2] };
     const double *const cp[3] = { gc[0], gc[1], gc[2] };
-    double ext = -1;                        /* packet_extent, when needed */
+    double ext = extent;                    /* packet_extent, when needed */
     size_t k;
     int i;
     for (k = 0; k < s->loose_count; k++) {
         const rt_object *o = s->loose[k];
         if (o->kind != RT_SHAPE_PLANE) {
+            if (k == 0)
+                for (i = 0; i < n; i++) {
+                    out[i].hit.t = INFINITY;
+                    out[i].object = NULL;
+                    out[i].is_boolean = 0;
+                }
             for (i = 0; i < n; i++)
                 rt__closest_test(o, &rays[i], tr, &out[i]);
             continue;
@@ -475,6 +587,24 @@ static void loose_test(const rt_scene *s, const rt_ray *rays, int n, const packe
             plane_times(n, sp, cp, t);
         }
         tr->stats.shape_tests[RT_SHAPE_PLANE] += (uint64_t)n;
+        if (k == 0) {
+            /* the first object: each ray's time is the plane's or +inf
+             * (what "t < inf" below would leave), set in one pass */
+            for (i = 0; i < n; i++)
+                r->best[i] = t[i] < INFINITY ? t[i] : INFINITY;   /* NaN: no hit */
+            for (i = 0; i < n; i++) {
+                out[i].hit.t = r->best[i];
+                out[i].is_boolean = 0;
+                out[i].object = NULL;
+                if (r->best[i] < INFINITY) {
+                    out[i].hit.is_entering = gc[2][i] < 0;
+                    out[i].hit.surface = 0;
+                    out[i].hit.normal = rt_vec3_make(0, 0, 1);
+                    out[i].object = o;
+                }
+            }
+            continue;
+        }
         for (i = 0; i < n; i++)
             if (t[i] < out[i].hit.t) {      /* false for NaN: no hit */
                 out[i].hit.t = t[i];
@@ -485,6 +615,15 @@ static void loose_test(const rt_scene *s, const rt_ray *rays, int n, const packe
                 out[i].is_boolean = 0;
             }
     }
+    if (s->loose_count == 0)
+        for (i = 0; i < n; i++) {
+            out[i].hit.t = INFINITY;
+            out[i].object = NULL;
+            out[i].is_boolean = 0;
+        }
+    if (s->loose_count != 1 || s->loose[0]->kind != RT_SHAPE_PLANE)
+        for (i = 0; i < n; i++)
+            r->best[i] = out[i].hit.t;
 }
 
 /* The starts and directions of the rays idx[0..m) of r, side by side in
@@ -501,11 +640,28 @@ static int gather(const packet_rays *r, const int *idx, int m, double go[3][RT_P
     return 1;
 }
 
+/* The directions of the rays idx[0..m) of r, side by side in gd; returns
+ * 1. */
+static int gather_dirs(const packet_rays *r, const int *idx, int m,
+                       double gd[3][RT_PACKET_MAX])
+{
+    int j, a;
+    for (j = 0; j < m; j++)
+        for (a = 0; a < 3; a++)
+            gd[a][j] = r->d[a][idx[j]];
+    return 1;
+}
+
 /* Below this many rays entering a leaf, its spheres are tested ray by ray
  * without the all-rays roots (gathering the rays costs about what the
  * vector loop saves).  Flat: 1, 4 and 8 gave 329.6, 329.5 and 331.1 M
  * instructions (callgrind, 10^4 spheres, 960x540 primary rays). */
 #define RT_PACKET_FILTER_MIN 4
+/* The same for rays from one start point (only their directions are
+ * gathered): 1, 2 and 4 gave 212.5, 212.3 and 212.8 M instructions at
+ * 10^4 and 550.2, 548.8 and 555.8 M at 10^6 (rt_render alone, callgrind,
+ * 960x540 primary rays). */
+#define RT_PACKET_FILTER_MIN_ONE 2
 
 /* The closest-hit tests of leaf nd for the m rays idx[0..m) that enter it.
  * For a sphere placed by a similarity (most objects of big scenes) the
@@ -514,9 +670,9 @@ static int gather(const packet_rays *r, const int *idx, int m, double go[3][RT_P
  * other paths are tested one by one.  Every ray meets the leaf's objects in
  * the order one ray alone would.  Returns whether some ray's best time
  * changed. */
-static int leaf_test(const rt_scene *s, const rt__bvh_node *nd, const rt_ray *rays,
-                      const int *idx, int m, packet_rays *r, rt__closest *out,
-                      rt__trace *tr)
+static int leaf_test(const rt_scene *s, const rt__bvh_node *nd, const packet *p,
+                     const rt_ray *rays, const int *idx, int m, packet_rays *r,
+                     rt__closest *out, rt__trace *tr)
 {
     double go[3][RT_PACKET_MAX], gd[3][RT_PACKET_MAX];
     const double *const o[3] = { go[0], go[1], go[2] };
@@ -526,38 +682,60 @@ static int leaf_test(const rt_scene *s, const rt__bvh_node *nd, const rt_ray *ra
     uint32_t k;
     for (k = 0; k < nd->count; k++) {
         const rt_object *obj = s->bvh_objects[nd->index + k];
-        if (obj->kind == RT_SHAPE_SPHERE && !obj->general && m >= RT_PACKET_FILTER_MIN) {
-            if (!gathered)
-                gathered = gather(r, idx, m, go, gd);
-            sphere_roots(m, o, d, obj->x.sim.t, obj->x.sim.inv_s, state, t0, t1);
+        if (obj->kind == RT_SHAPE_SPHERE && !obj->general &&
+            m >= (p->one_start ? RT_PACKET_FILTER_MIN_ONE : RT_PACKET_FILTER_MIN)) {
+            double gs[3];                  /* the generic start, one start point */
+            if (p->one_start) {
+                /* one start point: only the directions are gathered */
+                double cc;
+                if (!gathered)
+                    gathered = gather_dirs(r, idx, m, gd);
+                cc = rt__sphere_generic_start(p->o_near, obj->x.sim.t, obj->x.sim.inv_s, gs);
+                sphere_roots_one(m, gs, cc, d, obj->x.sim.inv_s, state, t0, t1);
+            } else {
+                if (!gathered)
+                    gathered = gather(r, idx, m, go, gd);
+                sphere_roots(m, o, d, obj->x.sim.t, obj->x.sim.inv_s, state, t0, t1);
+            }
             for (j = 0; j < m; j++) {
                 int i = idx[j];
                 double t;
                 if (state[j] == 2) {       /* rt__sphere_roots' other paths */
                     rt__closest_test(obj, &rays[i], tr, &out[i]);
+                    changed |= out[i].hit.t != r->best[i];
+                    r->best[i] = out[i].hit.t;
                     continue;
                 }
                 /* what rt__closest_test does with the roots */
                 tr->stats.shape_tests[RT_SHAPE_SPHERE]++;
                 t = t0[j] > 0 ? t0[j] : t1[j];
                 if (state[j] == 1 && t > 0 && t < out[i].hit.t) {
-                    rt_ray g = rt__object_generic_ray(obj, &rays[i]);
                     out[i].hit.t = t;
                     out[i].hit.is_entering = t0[j] > 0;
                     out[i].hit.surface = 0;
-                    out[i].hit.normal = rt_ray_at(&g, t);
+                    if (p->one_start) {    /* rt_ray_at of the generic ray, as below */
+                        const double k = obj->x.sim.inv_s;
+                        out[i].hit.normal = rt_vec3_make(gs[0] + t * (gd[0][j] * k),
+                                                         gs[1] + t * (gd[1][j] * k),
+                                                         gs[2] + t * (gd[2][j] * k));
+                    } else {
+                        rt_ray g = rt__object_generic_ray(obj, &rays[i]);
+                        out[i].hit.normal = rt_ray_at(&g, t);
+                    }
                     out[i].object = obj;
                     out[i].is_boolean = 0;
+                    r->best[i] = t;
+                    changed = 1;
                 }
             }
         } else {
-            for (j = 0; j < m; j++)
-                rt__closest_test(obj, &rays[idx[j]], tr, &out[idx[j]]);
+            for (j = 0; j < m; j++) {
+                int i = idx[j];
+                rt__closest_test(obj, &rays[i], tr, &out[i]);
+                changed |= out[i].hit.t != r->best[i];
+                r->best[i] = out[i].hit.t;
+            }
         }
-    }
-    for (j = 0; j < m; j++) {
-        changed |= out[idx[j]].hit.t != r->best[idx[j]];
-        r->best[idx[j]] = out[idx[j]].hit.t;
     }
     return changed;
 }
@@ -602,6 +780,8 @@ static int packet_make_grid(packet *p, const packet_rays *r, int n, int grid_w)
         p->o_near[a] = r->o[a][0];
         p->o_far[a] = r->o[a][0];
     }
+    p->one_start = 1;
+    packet_pairs(p);
     return 1;
 }
 
@@ -629,14 +809,7 @@ void rt__scene_closest_packet(const rt_scene *s, const rt_ray *rays, int n, int 
             found[i] = rt__scene_closest_deferred(s, &rays[i], &out[i], tr);
         return;
     }
-    for (i = 0; i < n; i++) {
-        out[i].hit.t = INFINITY;
-        out[i].object = NULL;
-        out[i].is_boolean = 0;
-    }
-    loose_test(s, rays, n, &r, out, tr);
-    for (i = 0; i < n; i++)
-        r.best[i] = out[i].hit.t;
+    loose_test(s, rays, n, &r, p.one_start ? grid_extent(&r, n, grid_w) : -1, out, tr);
     /* front to back as in rt__scene_closest_skip, with the packet's entry
      * times and the farthest of its best hits as the cut-off */
     tmax = farthest_best(&r, n);
@@ -645,7 +818,9 @@ void rt__scene_closest_packet(const rt_scene *s, const rt_ray *rays, int n, int 
             const rt__bvh_node *nd = &nodes[node];
             if (nd->count > 0) {
                 int m = leaf_enter(nd, &p, &r, n, idx);
-                if (leaf_test(s, nd, rays, idx, m, &r, out, tr))
+                /* no ray enters it (40 % of the leaves visited at 10^6):
+                 * its objects are not even read */
+                if (m > 0 && leaf_test(s, nd, &p, rays, idx, m, &r, out, tr))
                     tmax = farthest_best(&r, n);
             } else {
                 double tc[2];
