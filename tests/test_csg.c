@@ -390,6 +390,81 @@ static void csg_second_operand_skipped_only_when_it_cannot_matter(void **state)
     rt_intersection_release(&l);
 }
 
+/* The decisive operand of a boolean whose other operand gives no list:
+ * built anew for each use (k: a sphere, met tangentially by the ray at
+ * y = 1; a lens; a box with a bite out of it). */
+static rt_object *decider(int k)
+{
+    rt_object *c = NULL;
+    if (k == 0)
+        return sphere(0, 0, 0, 1);
+    if (k == 1)
+        return csg(RT_CSG_INTERSECTION, sphere(-0.5, 0, 0, 1), sphere(0.5, 0, 0, 1));
+    assert_int_equal(rt_object_create_cube(&c), RT_OK);
+    return csg(RT_CSG_DIFFERENCE, c, sphere(1, 1, 0, 0.8));
+}
+
+/* When one operand gives no hits and its state leaves the result to the
+ * other (a ∪ or − with the ray never in b, a ∩ with the ray always in the
+ * other, either side of a union or an intersection), the result is the
+ * other's list as it is alone; when its state decides everything (∩ with
+ * the ray never in it, a − b with the ray always in b) there are no hits.
+ * Rays along x at heights up to and past the tangent y = 1, in the plane
+ * z = 0.3 (inside half_space_below_1 all along, never crossing it). */
+static void csg_one_sided_results_are_the_operand_alone(void **state)
+{
+    rt_intersection l, ref;
+    int k, c, yi;
+    (void)state;
+    rt_intersection_init(&l);
+    rt_intersection_init(&ref);
+    for (k = 0; k < 3; k++)
+        for (c = 0; c < 8; c++) {
+            rt_object *alone = decider(k), *o = NULL;
+            int empty = 0;
+            switch (c) {
+            case 0: o = csg(RT_CSG_UNION, decider(k), sphere(0, 50, 0, 1)); break;
+            case 1: o = csg(RT_CSG_DIFFERENCE, decider(k), sphere(0, 50, 0, 1)); break;
+            case 2: o = csg(RT_CSG_UNION, sphere(0, 50, 0, 1), decider(k)); break;
+            case 3: o = csg(RT_CSG_INTERSECTION, decider(k), half_space_below_1()); break;
+            case 4: o = csg(RT_CSG_INTERSECTION, half_space_below_1(), decider(k)); break;
+            case 5: /* the box met, the sphere missed: b collected, no list */
+                o = csg(RT_CSG_DIFFERENCE, decider(k), sphere(0, 1.95, 0, 0.6)); break;
+            case 6: o = csg(RT_CSG_INTERSECTION, decider(k), sphere(0, 1.95, 0, 0.6));
+                empty = 1; break;
+            default: o = csg(RT_CSG_DIFFERENCE, decider(k), half_space_below_1());
+                empty = 1; break;
+            }
+            for (yi = 0; yi <= 24; yi++) {
+                double y = yi == 24 ? 1.0 : -1.2 + 0.1 * yi;
+                rt_ray r = rt_ray_make(rt_vec3_make(-5, y, 0.3), rt_vec3_make(1, 0, 0));
+                size_t i;
+                if (yi == 24)   /* tangent to the sphere (and a lens face) */
+                    r.start.z = 0;
+                assert_int_equal(rt_object_hit(o, &r, &l), RT_OK);
+                assert_int_equal(rt_object_hit(alone, &r, &ref), RT_OK);
+                if (empty || (k == 0 && yi == 24)) {
+                    /* (tangent: the sphere's alone gives its double root
+                     * twice, a boolean one tie group that changes nothing) */
+                    assert_int_equal(l.count, 0);
+                    continue;
+                }
+                assert_int_equal(l.count, ref.count);
+                for (i = 0; i < l.count; i++) {
+                    assert_true(l.hits[i].t == ref.hits[i].t);
+                    assert_int_equal(l.hits[i].is_entering, ref.hits[i].is_entering);
+                    assert_int_equal(l.hits[i].surface, ref.hits[i].surface);
+                    assert_vec_near(l.hits[i].normal, ref.hits[i].normal.x, ref.hits[i].normal.y,
+                                    ref.hits[i].normal.z, 1e-15);
+                }
+            }
+            rt_object_destroy(o);
+            rt_object_destroy(alone);
+        }
+    rt_intersection_release(&l);
+    rt_intersection_release(&ref);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -406,6 +481,7 @@ int main(void)
         cmocka_unit_test(csg_bounds_follow_the_operator),
         cmocka_unit_test(csg_deep_nesting_grows_the_hit_list),
         cmocka_unit_test(csg_second_operand_skipped_only_when_it_cannot_matter),
+        cmocka_unit_test(csg_one_sided_results_are_the_operand_alone),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -3,6 +3,7 @@
 #include <stdint.h>
 #include <string.h>
 #include "scene/object.h"
+#include "scene/enter2.h"
 
 /*
  * Coincident surfaces (a cube minus an equal cube, a cylinder cut flush with
@@ -148,6 +149,55 @@ static size_t merge(const rt_object *o, rt_hitinfo *h, size_t ia, size_t na, siz
     return m;
 }
 
+/*
+ * merge() when the result follows one operand's state alone (the other's
+ * fixed state makes `combine` the identity in it: a ∪ b or a − b with the
+ * ray never in b, a ∩ b with the ray always in b, and the same for b with
+ * a in a union or an intersection) and that operand is not a difference's
+ * cut: its list h[ia .. ia+na) merged into h[out ..), which may be h[ia ..]
+ * itself (each group gives at most one hit, written at or before the
+ * group's first).  The same groups, choices and hits as merge() with the
+ * other list empty; returns the count.
+ */
+static size_t merge_one(const rt_object *o, rt_hitinfo *h, size_t ia, size_t na, size_t out,
+                        int in, int normals, size_t limit)
+{
+    size_t i = 0, m = 0;
+    int res = in;
+    while (i < na && m < limit) {
+        double t0 = h[ia + i].t;
+        double tol = RT_CSG_TIE_REL * fabs(t0);
+        size_t gi = i, k, chosen;
+        while (i < na && h[ia + i].t - t0 <= tol)
+            in = h[ia + i++].is_entering;
+        if (in != res) {
+            /* merge's choice: the first event whose change alone gives
+             * `in` (the group's last one has it, so one is found) */
+            const rt_hitinfo *from;
+            rt_hitinfo *to = &h[out + m];
+            double t;
+            int surface;
+            const rt_object *leaf;
+            for (k = gi; h[ia + k].is_entering != in; k++)
+                ;
+            chosen = ia + k;
+            from = &h[chosen];
+            t = from->t;        /* (read before `to`, which may be `from`) */
+            surface = from->surface;
+            leaf = from->object;
+            if (normals)
+                to->normal = rt__object_normal_out(o, from->normal);
+            to->t = t;
+            to->is_entering = in;
+            to->surface = surface;
+            to->object = leaf;
+            m++;
+        }
+        res = in;
+    }
+    return m;
+}
+
 /* Room for `need` scratch hits: the test inline, the growth out of line. */
 static int reserve(rt__trace *tr, size_t need)
 {
@@ -186,6 +236,7 @@ int rt__object_collect(const rt_object *o, const rt_ray *ray, rt__trace *tr, siz
 {
     rt_ray local = rt__object_generic_ray(o, ray);
     rt__bvh_ray br;
+    double te[2];
     const rt__csg *g;
     size_t fa, na, fb, nb, out;
     int in_a, in_b, meets_a, meets_b;
@@ -197,7 +248,8 @@ int rt__object_collect(const rt_object *o, const rt_ray *ray, rt__trace *tr, siz
      * changes no result, only skips work. */
     g = o->u.csg;
     rt__bvh_ray_init(&br, local.start, local.dir);
-    meets_a = rt__bvh_enter(&g->box_a, &br, INFINITY) < INFINITY;
+    bvh_enter2(&g->box_a, &g->box_b, &br, INFINITY, te);
+    meets_a = te[0] < INFINITY;
     fa = fb = base;
     na = nb = 0;
     in_a = in_b = 0;
@@ -207,7 +259,13 @@ int rt__object_collect(const rt_object *o, const rt_ray *ray, rt__trace *tr, siz
         *inside = 0;
         return 1;
     }
-    meets_b = rt__bvh_enter(&g->box_b, &br, INFINITY) < INFINITY;
+    meets_b = te[1] < INFINITY;
+    if (!meets_b && g->op == RT_CSG_INTERSECTION) {
+        *first = base;
+        *count = 0;              /* a ∩ b lies inside b */
+        *inside = 0;
+        return 1;
+    }
     /* a's list where it lands, b's after it (the scratch a used beyond
      * its list is free again), the merged list after b's */
     /* an operand's whole list: every event can change the result */
@@ -226,11 +284,34 @@ int rt__object_collect(const rt_object *o, const rt_ray *ray, rt__trace *tr, siz
     if (meets_b &&
         !rt__object_collect(g->b, &local, tr, fb, normals, SIZE_MAX, &fb, &nb, &in_b))
         return 0;
+    *inside = combine(g->op, in_a, in_b);
+    /* One list empty: when the other operand's state then decides nothing
+     * the result has no hits (merge would emit none); when it decides
+     * alone, its list is merged in place (merge_one). */
+    if (nb == 0 || na == 0) {
+        int lone = nb == 0 ? in_b : in_a;
+        int c0 = nb == 0 ? combine(g->op, 0, lone) : combine(g->op, lone, 0);
+        int c1 = nb == 0 ? combine(g->op, 1, lone) : combine(g->op, lone, 1);
+        if (c0 == c1) {
+            *first = base;
+            *count = 0;
+            return 1;
+        }
+        if (nb == 0 && c1) {
+            *first = fa;
+            *count = merge_one(o, tr->hits, fa, na, fa, in_a, normals, limit);
+            return 1;
+        }
+        if (na == 0 && c1) {    /* (never a difference: there it is !b) */
+            *first = fb;
+            *count = merge_one(o, tr->hits, fb, nb, fb, in_b, normals, limit);
+            return 1;
+        }
+    }
     out = fb + nb;
     if (!reserve(tr, out + na + nb))
         return 0;
     *first = out;
     *count = merge(o, tr->hits, fa, na, fb, nb, out, in_a, in_b, normals, limit);
-    *inside = combine(g->op, in_a, in_b);
     return 1;
 }
