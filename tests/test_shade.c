@@ -2,6 +2,8 @@
 #include <string.h>
 #include "test_util.h"
 #include "rt/shade.h"
+#include "shading/shade.h"
+#include "shading/spawn.h"
 
 static rt_material test_material(void)
 {
@@ -193,10 +195,79 @@ static void inside_of_an_open_tube_is_shadowed_by_its_own_wall(void **state)
     rt_scene_destroy(s);
 }
 
+static double lcg(unsigned long *x)
+{
+    *x = *x * 6364136223846793005UL + 1442695040888963407UL;
+    return (double)(*x >> 11) / 9007199254740992.0 * 2 - 1;        /* [-1, 1) */
+}
+
+/* rt__light_feelers gives the one-ray shader's numbers bit for bit (the
+ * direction to the light, n·s, the spawned start on the light's side, the
+ * feeler's direction, n·h): surfaces of every orientation, lights close by,
+ * far off and in a surface's tangent plane (n·(L − p) = 0: lambert 0, the
+ * offset's sign at its tie), points far from the origin, zero offsets. */
+static void light_feelers_are_the_one_ray_numbers(void **state)
+{
+    static rt__surfaces u;
+    static rt__feelers f;
+    unsigned long seed = 7;
+    int round, i;
+    (void)state;
+    for (round = 0; round < 40; round++) {
+        int n = 1 + round % RT_PACKET_MAX;
+        rt_vec3 L = rt_vec3_make(20 * lcg(&seed), 20 * lcg(&seed), 20 * lcg(&seed));
+        if (round % 4 == 1)
+            L = rt_vec3_scale(L, 1e6);
+        for (i = 0; i < n; i++) {
+            rt_vec3 p = rt_vec3_make(3 * lcg(&seed), 3 * lcg(&seed), 3 * lcg(&seed));
+            rt_vec3 nn = rt_vec3_normalize(rt_vec3_make(lcg(&seed), lcg(&seed), lcg(&seed)));
+            rt_vec3 v = rt_vec3_normalize(rt_vec3_make(lcg(&seed), lcg(&seed), lcg(&seed)));
+            if (round % 5 == 2)
+                p = rt_vec3_scale(p, 1e5);
+            if (i % 7 == 3) {
+                /* the light in the tangent plane: an axis normal, L's
+                 * coordinate on it */
+                nn = rt_vec3_make(0, i % 2 ? 1 : -1, 0);
+                p.y = L.y;
+            }
+            u.p.x[i] = p.x; u.p.y[i] = p.y; u.p.z[i] = p.z;
+            u.n.x[i] = nn.x; u.n.y[i] = nn.y; u.n.z[i] = nn.z;
+            u.v.x[i] = v.x; u.v.y[i] = v.y; u.v.z[i] = v.z;
+            u.d[i] = i % 5 == 0 ? 0.0 : 1e-12 * (1 + lcg(&seed));
+        }
+        rt__light_feelers(&u, n, L, &f);
+        for (i = 0; i < n; i++) {
+            rt_hitinfo h;
+            rt_vec3 t, sdir, start;
+            double lambert;
+            memset(&h, 0, sizeof h);
+            h.point = rt_vec3_make(u.p.x[i], u.p.y[i], u.p.z[i]);
+            h.normal = rt_vec3_make(u.n.x[i], u.n.y[i], u.n.z[i]);
+            t = rt_vec3_sub(L, h.point);
+            sdir = rt_vec3_normalize(t);
+            lambert = rt_vec3_dot(h.normal, sdir);
+            assert_memory_equal(&f.lambert[i], &lambert, sizeof lambert);
+            if (!(lambert > 0))
+                continue;
+            start = rt__spawn_origin_at(&h, u.d[i], t);
+            assert_true(f.start.x[i] == start.x && f.start.y[i] == start.y &&
+                        f.start.z[i] == start.z);
+            assert_true(f.dir.x[i] == L.x - start.x && f.dir.y[i] == L.y - start.y &&
+                        f.dir.z[i] == L.z - start.z);
+            {
+                rt_vec3 v = rt_vec3_make(u.v.x[i], u.v.y[i], u.v.z[i]);
+                double phong = rt_vec3_dot(h.normal, rt_vec3_normalize(rt_vec3_add(sdir, v)));
+                assert_memory_equal(&f.phong[i], &phong, sizeof phong);
+            }
+        }
+    }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(shade_matches_hand_computation),
+        cmocka_unit_test(light_feelers_are_the_one_ray_numbers),
         cmocka_unit_test(shade_point_in_shadow_gets_emissive_and_ambient_only),
         cmocka_unit_test(shade_light_behind_surface_gives_no_diffuse_or_specular),
         cmocka_unit_test(shade_miss_gives_background),

@@ -278,10 +278,7 @@ static void shadow_groups(const rt_scene *s, const rt_ray *feeler, const rt_obje
     }
 }
 
-/* The packet's vectors as arrays, x[i], y[i], z[i]. */
-typedef struct vec3s {
-    double x[RT_PACKET_MAX], y[RT_PACKET_MAX], z[RT_PACKET_MAX];
-} vec3s;
+typedef rt__vec3s vec3s;
 
 /* v[0..n) = rt_vec3_normalize(v[i]): the same operations, in a loop the
  * compiler vectorizes (src/core/vector.h): a packet's square roots and
@@ -295,6 +292,42 @@ static RT_VECTOR_CLONES void normalize_all(vec3s *v, int n)
         v->y[i] *= k;
         v->z[i] *= k;
     }
+}
+
+/* rt__light_feelers lane by lane, with feeler_make's, rt__spawn_origin_at's
+ * and add_light_term's operations (the same bits).  (The spawn offset's sign
+ * as a product with ±1, the exact negation: gcc vectorizes only plain
+ * selects of loaded values.) */
+static RT_VECTOR_CLONES void light_lanes(const rt__surfaces *restrict u, int n, double lx,
+                                         double ly, double lz, double *restrict lambert,
+                                         double *restrict phong, vec3s *restrict st,
+                                         vec3s *restrict fd)
+{
+    int i;
+    for (i = 0; i < n; i++) {
+        double tx = lx - u->p.x[i], ty = ly - u->p.y[i], tz = lz - u->p.z[i];
+        double k = 1.0 / sqrt(tx * tx + ty * ty + tz * tz);
+        double sx = tx * k, sy = ty * k, sz = tz * k;
+        double nx = u->n.x[i], ny = u->n.y[i], nz = u->n.z[i];
+        double side = tx * nx + ty * ny + tz * nz < 0 ? -1.0 : 1.0;
+        double d = u->d[i] * side;
+        double hx = sx + u->v.x[i], hy = sy + u->v.y[i], hz = sz + u->v.z[i];
+        double kh = 1.0 / sqrt(hx * hx + hy * hy + hz * hz);
+        double ox = u->p.x[i] + d * nx, oy = u->p.y[i] + d * ny, oz = u->p.z[i] + d * nz;
+        lambert[i] = nx * sx + ny * sy + nz * sz;
+        phong[i] = nx * (hx * kh) + ny * (hy * kh) + nz * (hz * kh);
+        st->x[i] = ox;
+        st->y[i] = oy;
+        st->z[i] = oz;
+        fd->x[i] = lx - ox;
+        fd->y[i] = ly - oy;
+        fd->z[i] = lz - oz;
+    }
+}
+
+void rt__light_feelers(const rt__surfaces *u, int n, rt_vec3 light, rt__feelers *f)
+{
+    light_lanes(u, n, light.x, light.y, light.z, f->lambert, f->phong, &f->start, &f->dir);
 }
 
 /* surface_begin for the hits of a packet: the normals and the view
@@ -337,15 +370,12 @@ static void surfaces_begin(const rt_scene *s, const rt_ray *rays, rt__closest *f
     for (j = 0; j < m; j++) {
         surface *u = &sf[who[j]];
         rt__closest *f = u->found;
-        /* rt__hit_to_world, in place as rt__closest_finish does, and the
-         * copy field by field from registers (a whole-struct copy right
-         * after these stores would reload them: store-forwarding stalls) */
+        /* rt__hit_to_world's point and normal, straight into the surface
+         * field by field from registers (f->hit is not read again: the
+         * surface's copy is the one shading uses) */
         rt_vec3 P = rt_ray_at(&rays[who[j]], f->hit.t);
         rt_vec3 N = rt_vec3_make(nrm.x[j], nrm.y[j], nrm.z[j]);
         rt_vec3 d = rt_vec3_make(dir.x[j], dir.y[j], dir.z[j]), v = rt_vec3_neg(d);
-        f->hit.point = P;
-        f->hit.normal = N;
-        f->hit.object = f->object;
         u->h.t = f->hit.t;
         u->h.is_entering = f->hit.is_entering;
         u->h.surface = f->hit.surface;
@@ -365,13 +395,24 @@ void rt__shade_packet(const rt_scene *s, const rt_ray *rays, int n, int grid_w,
 {
     rt__closest found[RT_PACKET_MAX];
     surface sf[RT_PACKET_MAX];
-    int hit[RT_PACKET_MAX], live[RT_PACKET_MAX], feeler_packets, i;
+    rt__surfaces soa;
+    int hit[RT_PACKET_MAX], live[RT_PACKET_MAX], lit[RT_PACKET_MAX], feeler_packets, i, nl = 0;
     size_t l;
     rt__path primary;
     rt__path_init(&primary);
     rt__scene_closest_packet(s, rays, n, grid_w, found, hit, tr);
     tr->stats.primary_rays += (uint64_t)n;
     surfaces_begin(s, rays, found, hit, n, sf, out, live);
+    for (i = 0; i < n; i++)
+        if (live[i]) {
+            const surface *u = &sf[i];
+            soa.p.x[nl] = u->h.point.x; soa.p.y[nl] = u->h.point.y; soa.p.z[nl] = u->h.point.z;
+            soa.n.x[nl] = u->h.normal.x; soa.n.y[nl] = u->h.normal.y;
+            soa.n.z[nl] = u->h.normal.z;
+            soa.v.x[nl] = u->v.x; soa.v.y[nl] = u->v.y; soa.v.z[nl] = u->v.z;
+            soa.d[nl] = u->spawn_d;
+            lit[nl++] = i;
+        }
     feeler_packets = s->bvh.node_count >= RT_SHADOW_PACKET_MIN_NODES &&
                      s->light_buffers.per_light == NULL;
     /* one light at a time, the feelers of the whole packet together; each
@@ -381,60 +422,36 @@ void rt__shade_packet(const rt_scene *s, const rt_ray *rays, int n, int grid_w,
         rt_ray feeler[RT_PACKET_MAX];
         const rt_object *skip[RT_PACKET_MAX];
         rt_color light[RT_PACKET_MAX];
-        vec3s to, sdir, half, fdir;
-        double lambert[RT_PACKET_MAX];
-        int who[RT_PACKET_MAX], cand[RT_PACKET_MAX], blocked[RT_PACKET_MAX], c = 0, m = 0, j;
-        /* feeler_make for every live surface, the directions to the light
-         * normalized all at once */
-        for (i = 0; i < n; i++) {
-            rt_vec3 t;
-            if (!live[i])
+        rt__feelers fl;
+        vec3s fdir;
+        int who[RT_PACKET_MAX], cj[RT_PACKET_MAX], blocked[RT_PACKET_MAX], m = 0, j;
+        /* feeler_make for every live surface at once; the surfaces that
+         * face the light get a feeler */
+        rt__light_feelers(&soa, nl, L->position, &fl);
+        for (j = 0; j < nl; j++) {
+            if (!(fl.lambert[j] > 0))
                 continue;
-            t = rt_vec3_sub(L->position, sf[i].h.point);
-            to.x[c] = sdir.x[c] = t.x;
-            to.y[c] = sdir.y[c] = t.y;
-            to.z[c] = sdir.z[c] = t.z;
-            cand[c++] = i;
-        }
-        {
-            normalize_all(&sdir, c);
-            for (j = 0; j < c; j++) {
-                const surface *u = &sf[cand[j]];
-                rt_vec3 sd = rt_vec3_make(sdir.x[j], sdir.y[j], sdir.z[j]);
-                rt_vec3 t = rt_vec3_make(to.x[j], to.y[j], to.z[j]);
-                double lam = rt_vec3_dot(u->h.normal, sd);
-                if (!(lam > 0))
-                    continue;
-                feeler[m].start = rt__spawn_origin_at(&u->h, u->spawn_d, t);
-                feeler[m].dir = rt_vec3_sub(L->position, feeler[m].start);
-                fdir.x[m] = feeler[m].dir.x;
-                fdir.y[m] = feeler[m].dir.y;
-                fdir.z[m] = feeler[m].dir.z;
-                lambert[m] = lam;
-                /* the Blinn–Phong halfway vector sdir + v, normalized below */
-                half.x[m] = sd.x + u->v.x;
-                half.y[m] = sd.y + u->v.y;
-                half.z[m] = sd.z + u->v.z;
-                skip[m] = u->skip_out;
-                light[m] = L->color;
-                who[m++] = cand[j];
-            }
+            feeler[m].start = rt_vec3_make(fl.start.x[j], fl.start.y[j], fl.start.z[j]);
+            feeler[m].dir = rt_vec3_make(fl.dir.x[j], fl.dir.y[j], fl.dir.z[j]);
+            fdir.x[m] = fl.dir.x[j];
+            fdir.y[m] = fl.dir.y[j];
+            fdir.z[m] = fl.dir.z[j];
+            skip[m] = sf[lit[j]].skip_out;
+            light[m] = L->color;
+            cj[m] = j;
+            who[m++] = lit[j];
         }
         tr->stats.shadow_rays += (uint64_t)m;
         if (feeler_packets)
             shadow_groups(s, feeler, skip, sf, who, m, tr, light, blocked);
         else {          /* light buffers, or a tree too small for packets */
-            const double *const fd[3] = {fdir.x, fdir.y, fdir.z};
-            rt__scene_shadow_light_packet(s, feeler, fd, skip, m, l, tr, light, blocked);
+            const double *const fdp[3] = {fdir.x, fdir.y, fdir.z};
+            rt__scene_shadow_light_packet(s, feeler, fdp, skip, m, l, tr, light, blocked);
         }
-        normalize_all(&half, m);
         for (j = 0; j < m; j++)
-            if (!blocked[j]) {
-                const surface *u = &sf[who[j]];
-                double phong = u->h.normal.x * half.x[j] + u->h.normal.y * half.y[j] +
-                               u->h.normal.z * half.z[j];
-                add_light_term_phong(u, lambert[j], phong, light[j], &out[who[j]]);
-            }
+            if (!blocked[j])
+                add_light_term_phong(&sf[who[j]], fl.lambert[cj[j]], fl.phong[cj[j]], light[j],
+                                     &out[who[j]]);
     }
     /* (surface_end's first test inline: most surfaces spawn nothing, and a
      * call that returns a colour goes through memory) */
