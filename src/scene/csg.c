@@ -5,6 +5,15 @@
 #include "scene/object.h"
 #include "scene/enter2.h"
 
+/* Forced inlining: a leaf operand's hits are collected in its boolean's
+ * frame (a recursive call's entry and exit cost a leaf more than its
+ * bookkeeping). */
+#if defined(__GNUC__)
+#  define RT_CSG_INLINE __attribute__((always_inline)) inline
+#else
+#  define RT_CSG_INLINE inline
+#endif
+
 /*
  * Coincident surfaces (a cube minus an equal cube, a cylinder cut flush with
  * a face) give hits whose times differ only by rounding: the operands reach
@@ -208,8 +217,9 @@ static int reserve(rt__trace *tr, size_t need)
  * the scratch at base (room is made for the most any shape gives) and
  * completed there: the leaf, and the normal in the parent space (no
  * local array copied into place). */
-static int collect_leaf(const rt_object *o, const rt_ray *g, rt__trace *tr, size_t base,
-                        int normals, size_t *first, size_t *count, int *inside)
+static RT_CSG_INLINE int collect_leaf(const rt_object *o, const rt_ray *g, rt__trace *tr,
+                                      size_t base, int normals, size_t *first, size_t *count,
+                                      int *inside)
 {
     rt_hitinfo *h;
     int n, i;
@@ -229,6 +239,19 @@ static int collect_leaf(const rt_object *o, const rt_ray *g, rt__trace *tr, size
      * plane's half-space is unbounded enough to contain a whole ray */
     *inside = n > 0 ? !h[0].is_entering : (o->kind == RT_SHAPE_PLANE && g->start.z < 0);
     return 1;
+}
+
+/* rt__object_collect of a boolean's operand x (whole list) for the
+ * boolean's local ray, a leaf's hits collected here (RT_CSG_INLINE). */
+static RT_CSG_INLINE int collect_operand(const rt_object *x, const rt_ray *local, rt__trace *tr,
+                                         size_t base, int normals, size_t *first,
+                                         size_t *count, int *inside)
+{
+    if (x->kind != RT_SHAPE_BOOLEAN) {
+        rt_ray g = rt__object_generic_ray(x, local);
+        return collect_leaf(x, &g, tr, base, normals, first, count, inside);
+    }
+    return rt__object_collect(x, local, tr, base, normals, SIZE_MAX, first, count, inside);
 }
 
 int rt__object_collect(const rt_object *o, const rt_ray *ray, rt__trace *tr, size_t base,
@@ -270,7 +293,7 @@ int rt__object_collect(const rt_object *o, const rt_ray *ray, rt__trace *tr, siz
      * its list is free again), the merged list after b's */
     /* an operand's whole list: every event can change the result */
     if (meets_a &&
-        !rt__object_collect(g->a, &local, tr, base, normals, SIZE_MAX, &fa, &na, &in_a))
+        !collect_operand(g->a, &local, tr, base, normals, &fa, &na, &in_a))
         return 0;
     if (na == 0 && !in_a && g->op != RT_CSG_UNION) {
         /* the ray is never in a, so never in a ∩ b or a − b: b cannot
@@ -282,7 +305,7 @@ int rt__object_collect(const rt_object *o, const rt_ray *ray, rt__trace *tr, siz
     }
     fb = fa + na;
     if (meets_b &&
-        !rt__object_collect(g->b, &local, tr, fb, normals, SIZE_MAX, &fb, &nb, &in_b))
+        !collect_operand(g->b, &local, tr, fb, normals, &fb, &nb, &in_b))
         return 0;
     *inside = combine(g->op, in_a, in_b);
     /* One list empty: when the other operand's state then decides nothing
