@@ -101,17 +101,24 @@ static int feeler_make(const surface *sf, const rt_light *L, rt_ray *feeler, rt_
  * when the material has no visible highlight).  (Into *c, not returned: a
  * 24-byte struct comes back through memory and was reloaded with a
  * store-forwarding stall.) */
-static void add_light_term_phong(const surface *sf, double lambert, double phong,
-                                 rt_color light, rt_color *c)
+static void light_term(const rt__material_ref *mr, double lambert, double phong,
+                       rt_color light, rt_color *c)
 {
-    const rt_material *mat = sf->mat;
-    double spec_floor = sf->h.object->mat->spec_floor;
+    const rt_material *mat = &mr->m;
+    double spec_floor = mr->spec_floor;
     rt_color term = rt_color_scale(mat->diffuse, lambert);
     if (spec_floor < 1 && phong > spec_floor)      /* see RT_SPECULAR_NEGLIGIBLE */
         term = rt_color_add(term, rt_color_scale(mat->specular, pow(phong, mat->shininess)));
     c->r += light.r * term.r;
     c->g += light.g * term.g;
     c->b += light.b * term.b;
+}
+
+static void add_light_term_phong(const surface *sf, double lambert, double phong,
+                                 rt_color light, rt_color *c)
+{
+    /* (sf->mat is the hit leaf's: &sf->h.object->mat->m) */
+    light_term(sf->h.object->mat, lambert, phong, light, c);
 }
 
 /* The same with n·h from the direction to the light sdir (one ray). */
@@ -396,6 +403,8 @@ void rt__shade_packet(const rt_scene *s, const rt_ray *rays, int n, int grid_w,
     rt__closest found[RT_PACKET_MAX];
     surface sf[RT_PACKET_MAX];
     rt__surfaces soa;
+    const rt_object *skip_of[RT_PACKET_MAX];
+    const rt__material_ref *mat_of[RT_PACKET_MAX];
     int hit[RT_PACKET_MAX], live[RT_PACKET_MAX], lit[RT_PACKET_MAX], feeler_packets, i, nl = 0;
     size_t l;
     rt__path primary;
@@ -411,6 +420,8 @@ void rt__shade_packet(const rt_scene *s, const rt_ray *rays, int n, int grid_w,
             soa.n.z[nl] = u->h.normal.z;
             soa.v.x[nl] = u->v.x; soa.v.y[nl] = u->v.y; soa.v.z[nl] = u->v.z;
             soa.d[nl] = u->spawn_d;
+            skip_of[nl] = u->skip_out;
+            mat_of[nl] = u->h.object->mat;
             lit[nl++] = i;
         }
     feeler_packets = s->bvh.node_count >= RT_SHADOW_PACKET_MIN_NODES &&
@@ -419,6 +430,7 @@ void rt__shade_packet(const rt_scene *s, const rt_ray *rays, int n, int grid_w,
      * surface adds its lights in the same order as shade_local */
     for (l = 0; l < s->light_count; l++) {
         const rt_light *L = &s->lights[l];
+        const rt_color color = L->color;
         rt_ray feeler[RT_PACKET_MAX];
         const rt_object *skip[RT_PACKET_MAX];
         rt_color light[RT_PACKET_MAX];
@@ -436,8 +448,8 @@ void rt__shade_packet(const rt_scene *s, const rt_ray *rays, int n, int grid_w,
             fdir.x[m] = fl.dir.x[j];
             fdir.y[m] = fl.dir.y[j];
             fdir.z[m] = fl.dir.z[j];
-            skip[m] = sf[lit[j]].skip_out;
-            light[m] = L->color;
+            skip[m] = skip_of[j];
+            light[m] = color;
             cj[m] = j;
             who[m++] = lit[j];
         }
@@ -450,8 +462,8 @@ void rt__shade_packet(const rt_scene *s, const rt_ray *rays, int n, int grid_w,
         }
         for (j = 0; j < m; j++)
             if (!blocked[j])
-                add_light_term_phong(&sf[who[j]], fl.lambert[cj[j]], fl.phong[cj[j]], light[j],
-                                     &out[who[j]]);
+                light_term(mat_of[cj[j]], fl.lambert[cj[j]], fl.phong[cj[j]], light[j],
+                           &out[who[j]]);
     }
     /* (surface_end's first test inline: most surfaces spawn nothing, and a
      * call that returns a colour goes through memory) */
