@@ -793,6 +793,25 @@ int rt__scene_shadow(const rt_scene *s, const rt_ray *ray, rt__trace *tr, rt_col
  * proves it missed (the same verdict as rt__shadow_test).  Inlined into both
  * callers: called per feeler, its register saves and restores were a fifth
  * of its cost. */
+/* rt__bvh_enter(n, r, tmax) < INFINITY without r->near, r->far: each
+ * axis's near and far plane picked by inv's sign, as they are (the same
+ * products, so the same verdict; NaN from 0 · ∞ constrains nothing, as
+ * there).  Setting up near and far per feeler cost more than the selects. */
+static inline int enters_by_sign(const rt__bvh_node *n, const rt__bvh_ray *r, double tmax)
+{
+    const float *f = n->lo;    /* lo[0..2] then hi[0..2] */
+    double t0 = 0, t1 = tmax;
+    int a;
+    for (a = 0; a < 3; a++) {
+        double lo = (f[a] - r->o[a]) * r->inv[a], hi = (f[3 + a] - r->o[a]) * r->inv[a];
+        double tn = r->inv[a] < 0 ? hi : lo;
+        double tf = (r->inv[a] < 0 ? lo : hi) * RT_BVH_SLAB_SLACK;
+        if (tn > t0) t0 = tn;
+        if (tf < t1) t1 = tf;
+    }
+    return t0 <= t1;
+}
+
 #if defined(__GNUC__)
 #  define RT_SCENE_INLINE __attribute__((always_inline)) inline
 #else
@@ -827,17 +846,14 @@ static RT_SCENE_INLINE int shadow_cell(const rt_scene *s, const rt_ray *ray,
         rt__bvh_ray_init(&br, ray->start, ray->dir);    /* (3 divisions) */
     } else {
         br.o[0] = ray->start.x; br.o[1] = ray->start.y; br.o[2] = ray->start.z;
-        for (a = 0; a < 3; a++) {
-            br.inv[a] = inv[a * RT_PACKET_MAX];
-            br.near[a] = br.inv[a] < 0 ? 3 + a : a;
-            br.far[a] = br.inv[a] < 0 ? a : 3 + a;
-        }
+        for (a = 0; a < 3; a++)
+            br.inv[a] = inv[a * RT_PACKET_MAX];     /* (near, far: not read) */
     }
     /* in increasing index: the order of the BVH's depth-first walk, so the
      * filtered light is the same product */
     for (; k < end; k++) {
         const rt_object *o = s->bvh_objects[lb->items[k]];
-        if (o == skip || rt__bvh_enter(&s->light_buffers.boxes[lb->items[k]], &br, 1.0) == INFINITY)
+        if (o == skip || !enters_by_sign(&s->light_buffers.boxes[lb->items[k]], &br, 1.0))
             continue;
         if (rt__shadow_test(s, o, ray, tr, &keep))
             return 1;
