@@ -168,8 +168,8 @@ static size_t merge(const rt_object *o, rt_hitinfo *h, size_t ia, size_t na, siz
  * group's first).  The same groups, choices and hits as merge() with the
  * other list empty; returns the count.
  */
-static size_t merge_one(const rt_object *o, rt_hitinfo *h, size_t ia, size_t na, size_t out,
-                        int in, int normals, size_t limit)
+static RT_CSG_INLINE size_t merge_one(const rt_object *o, rt_hitinfo *h, size_t ia, size_t na,
+                                       size_t out, int in, int normals, size_t limit)
 {
     size_t i = 0, m = 0;
     int res = in;
