@@ -337,14 +337,39 @@ void rt__light_feelers(const rt__surfaces *u, int n, rt_vec3 light, rt__feelers 
     light_lanes(u, n, light.x, light.y, light.z, f->lambert, f->phong, &f->start, &f->dir);
 }
 
+/* The lit surfaces of a packet (live[i]) in packet order, lane q for
+ * packet slot lit[q]: as arrays for rt__light_feelers, with each one's skip
+ * object and material. */
+typedef struct lit_surfaces {
+    rt__surfaces soa;
+    const rt_object *skip_of[RT_PACKET_MAX];
+    const rt__material_ref *mat_of[RT_PACKET_MAX];
+    int lit[RT_PACKET_MAX], n;
+} lit_surfaces;
+
+static void lit_put(lit_surfaces *ls, int q, int i, const surface *u)
+{
+    rt__surfaces *a = &ls->soa;
+    a->p.x[q] = u->h.point.x; a->p.y[q] = u->h.point.y; a->p.z[q] = u->h.point.z;
+    a->n.x[q] = u->h.normal.x; a->n.y[q] = u->h.normal.y; a->n.z[q] = u->h.normal.z;
+    a->v.x[q] = u->v.x; a->v.y[q] = u->v.y; a->v.z[q] = u->v.z;
+    a->d[q] = u->spawn_d;
+    ls->skip_of[q] = u->skip_out;
+    ls->mat_of[q] = u->h.object->mat;
+    ls->lit[q] = i;
+}
+
 /* surface_begin for the hits of a packet: the normals and the view
  * directions of non-boolean hits normalized all at once, the rest as
- * surface_begin (rt__closest_finish, rt__hit_to_world: the same numbers). */
+ * surface_begin (rt__closest_finish, rt__hit_to_world: the same numbers);
+ * the lit ones also into *ls. */
 static void surfaces_begin(const rt_scene *s, const rt_ray *rays, rt__closest *found,
-                           const int *hit, int n, surface *sf, rt_color *out, int *live)
+                           const int *hit, int n, surface *sf, rt_color *out, int *live,
+                           lit_surfaces *ls)
 {
     vec3s nrm, dir;
-    int who[RT_PACKET_MAX], m = 0, i, j;
+    int who[RT_PACKET_MAX], lane[RT_PACKET_MAX], m = 0, i, j;
+    ls->n = 0;
     for (i = 0; i < n; i++) {
         rt__closest *f = &found[i];
         live[i] = 0;
@@ -353,8 +378,10 @@ static void surfaces_begin(const rt_scene *s, const rt_ray *rays, rt__closest *f
             continue;
         }
         if (f->is_boolean) {
-            if ((live[i] = surface_begin(s, &rays[i], f, &sf[i], &out[i])) != 0)
+            if ((live[i] = surface_begin(s, &rays[i], f, &sf[i], &out[i])) != 0) {
                 out[i] = unlit(s, sf[i].mat);
+                lit_put(ls, ls->n++, i, &sf[i]);
+            }
             continue;
         }
         sf[i].found = f;
@@ -370,6 +397,7 @@ static void surfaces_begin(const rt_scene *s, const rt_ray *rays, rt__closest *f
             nrm.x[m] = n0.x; nrm.y[m] = n0.y; nrm.z[m] = n0.z;
             dir.x[m] = rays[i].dir.x; dir.y[m] = rays[i].dir.y; dir.z[m] = rays[i].dir.z;
         }
+        lane[m] = ls->n++;
         who[m++] = i;
     }
     normalize_all(&nrm, m);
@@ -394,6 +422,7 @@ static void surfaces_begin(const rt_scene *s, const rt_ray *rays, rt__closest *f
         u->h.normal = u->flipped ? rt_vec3_neg(N) : N;
         u->skip_out = self_skip(f, u->flipped, 1);
         u->spawn_d = rt__spawn_offset(&rays[who[j]], &u->h);
+        lit_put(ls, lane[j], who[j], u);
     }
 }
 
@@ -402,28 +431,15 @@ void rt__shade_packet(const rt_scene *s, const rt_ray *rays, int n, int grid_w,
 {
     rt__closest found[RT_PACKET_MAX];
     surface sf[RT_PACKET_MAX];
-    rt__surfaces soa;
-    const rt_object *skip_of[RT_PACKET_MAX];
-    const rt__material_ref *mat_of[RT_PACKET_MAX];
-    int hit[RT_PACKET_MAX], live[RT_PACKET_MAX], lit[RT_PACKET_MAX], feeler_packets, i, nl = 0;
+    lit_surfaces ls;
+    int hit[RT_PACKET_MAX], live[RT_PACKET_MAX], feeler_packets, nl, i;
     size_t l;
     rt__path primary;
     rt__path_init(&primary);
     rt__scene_closest_packet(s, rays, n, grid_w, found, hit, tr);
     tr->stats.primary_rays += (uint64_t)n;
-    surfaces_begin(s, rays, found, hit, n, sf, out, live);
-    for (i = 0; i < n; i++)
-        if (live[i]) {
-            const surface *u = &sf[i];
-            soa.p.x[nl] = u->h.point.x; soa.p.y[nl] = u->h.point.y; soa.p.z[nl] = u->h.point.z;
-            soa.n.x[nl] = u->h.normal.x; soa.n.y[nl] = u->h.normal.y;
-            soa.n.z[nl] = u->h.normal.z;
-            soa.v.x[nl] = u->v.x; soa.v.y[nl] = u->v.y; soa.v.z[nl] = u->v.z;
-            soa.d[nl] = u->spawn_d;
-            skip_of[nl] = u->skip_out;
-            mat_of[nl] = u->h.object->mat;
-            lit[nl++] = i;
-        }
+    surfaces_begin(s, rays, found, hit, n, sf, out, live, &ls);
+    nl = ls.n;
     feeler_packets = s->bvh.node_count >= RT_SHADOW_PACKET_MIN_NODES &&
                      s->light_buffers.per_light == NULL;
     /* one light at a time, the feelers of the whole packet together; each
@@ -439,7 +455,7 @@ void rt__shade_packet(const rt_scene *s, const rt_ray *rays, int n, int grid_w,
         int who[RT_PACKET_MAX], cj[RT_PACKET_MAX], blocked[RT_PACKET_MAX], m = 0, j;
         /* feeler_make for every live surface at once; the surfaces that
          * face the light get a feeler */
-        rt__light_feelers(&soa, nl, L->position, &fl);
+        rt__light_feelers(&ls.soa, nl, L->position, &fl);
         for (j = 0; j < nl; j++) {
             if (!(fl.lambert[j] > 0))
                 continue;
@@ -448,10 +464,10 @@ void rt__shade_packet(const rt_scene *s, const rt_ray *rays, int n, int grid_w,
             fdir.x[m] = fl.dir.x[j];
             fdir.y[m] = fl.dir.y[j];
             fdir.z[m] = fl.dir.z[j];
-            skip[m] = skip_of[j];
+            skip[m] = ls.skip_of[j];
             light[m] = color;
             cj[m] = j;
-            who[m++] = lit[j];
+            who[m++] = ls.lit[j];
         }
         tr->stats.shadow_rays += (uint64_t)m;
         if (feeler_packets)
@@ -462,7 +478,7 @@ void rt__shade_packet(const rt_scene *s, const rt_ray *rays, int n, int grid_w,
         }
         for (j = 0; j < m; j++)
             if (!blocked[j])
-                light_term(mat_of[cj[j]], fl.lambert[cj[j]], fl.phong[cj[j]], light[j],
+                light_term(ls.mat_of[cj[j]], fl.lambert[cj[j]], fl.phong[cj[j]], light[j],
                            &out[who[j]]);
     }
     /* (surface_end's first test inline: most surfaces spawn nothing, and a
