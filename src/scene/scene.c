@@ -827,6 +827,10 @@ static RT_SCENE_INLINE int shadow_cell(const rt_scene *s, const rt_ray *ray,
     uint32_t k = lb->start[cell], end = lb->start[cell + 1];
     size_t i;
     int a;
+    /* the loose objects: first those dismissed without a call (the
+     * common case: the floor, which a feeler above it does not cross),
+     * then from the first one that needs its test (a loop with calls in it
+     * moved a dozen registers in and out around it for every feeler) */
     for (i = 0; i < s->loose_count; i++) {
         const rt_object *o = s->loose[i];
         if (o == skip)
@@ -835,9 +839,20 @@ static RT_SCENE_INLINE int shadow_cell(const rt_scene *s, const rt_ray *ray,
             tr->stats.shape_tests[RT_SHAPE_PLANE]++;
             continue;
         }
-        if (rt__shadow_test(s, o, ray, tr, &keep))
-            return 1;
+        break;
     }
+    if (i < s->loose_count)
+        for (; i < s->loose_count; i++) {
+            const rt_object *o = s->loose[i];
+            if (o == skip)
+                continue;
+            if (o->kind == RT_SHAPE_PLANE && o->casts_shadow && !plane_may_hit(o, ray, 1.0)) {
+                tr->stats.shape_tests[RT_SHAPE_PLANE]++;
+                continue;
+            }
+            if (rt__shadow_test(s, o, ray, tr, &keep))
+                return 1;
+        }
     if (k == end) {
         *color = rt_color_mul(*color, keep);
         return 0;
