@@ -202,13 +202,16 @@ static void feeler_packets_through_light_buffers_match_one_at_a_time(void **stat
             f[i] = rt_ray_make(q, rt_vec3_sub(lights[l], q));
             d[0][i] = f[i].dir.x; d[1][i] = f[i].dir.y; d[2][i] = f[i].dir.z;
             skip[i] = i % 4 == 1 ? s->objects[(size_t)(round + i) % s->object_count] : NULL;
-            got[i] = want[i] = rt_color_make(1, 0.5, 0.25);
+            want[i] = rt_color_make(1, 0.5, 0.25);
         }
         rt__trace_init(&tr);
         rt__scene_shadow_light_packet(s, f, dir, skip, n, (size_t)l, &tr, got, b);
         for (i = 0; i < n; i++) {
             int b1 = rt__scene_shadow_light(s, &f[i], (size_t)l, skip[i], &tr, &want[i]);
             assert_int_equal(b[i], b1);
+            /* the packet gives the filter; the light through it: */
+            if (!b1)
+                got[i] = rt_color_mul(rt_color_make(1, 0.5, 0.25), got[i]);
             if (!b1 && memcmp(&got[i], &want[i], sizeof got[i]) != 0)
                 fail_msg("feeler %d of round %d: (%.17g %.17g %.17g) against one at a time "
                          "(%.17g %.17g %.17g)", i, round, got[i].r, got[i].g, got[i].b,

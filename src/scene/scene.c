@@ -820,7 +820,7 @@ static inline int enters_by_sign(const rt__bvh_node *n, const rt__bvh_ray *r, do
 static RT_SCENE_INLINE int shadow_cell(const rt_scene *s, const rt_ray *ray,
                                        const rt__light_buffer *lb, uint32_t cell,
                                        const double *inv, const rt_object *skip,
-                                       rt__trace *tr, rt_color *color)
+                                       rt__trace *tr, rt_color *color, int filter)
 {
     rt_color keep = rt_color_make(1, 1, 1);
     rt__bvh_ray br;
@@ -854,7 +854,7 @@ static RT_SCENE_INLINE int shadow_cell(const rt_scene *s, const rt_ray *ray,
                 return 1;
         }
     if (k == end) {
-        *color = rt_color_mul(*color, keep);
+        *color = filter ? rt_color_mul(*color, keep) : keep;
         return 0;
     }
     if (inv == NULL) {
@@ -873,7 +873,7 @@ static RT_SCENE_INLINE int shadow_cell(const rt_scene *s, const rt_ray *ray,
         if (rt__shadow_test(s, o, ray, tr, &keep))
             return 1;
     }
-    *color = rt_color_mul(*color, keep);
+    *color = filter ? rt_color_mul(*color, keep) : keep;
     return 0;
 }
 
@@ -887,7 +887,7 @@ int rt__scene_shadow_light(const rt_scene *s, const rt_ray *ray, size_t light,
     cell = rt__light_buffer_cell(rt_vec3_neg(ray->dir));
     if (cell == RT_LIGHT_BUFFER_NO_CELL)
         return rt__scene_shadow_skip(s, ray, skip, tr, color);
-    return shadow_cell(s, ray, &s->light_buffers.per_light[light], cell, NULL, skip, tr, color);
+    return shadow_cell(s, ray, &s->light_buffers.per_light[light], cell, NULL, skip, tr, color, 1);
 }
 
 /* For n feelers with directions d[0..2][i], the parts of
@@ -971,25 +971,31 @@ void rt__feeler_cells(int n, const double *const dir[3], uint32_t *cell,
 
 void rt__scene_shadow_light_packet(const rt_scene *s, const rt_ray *rays,
                                    const double *const dir[3], const rt_object *const *skip,
-                                   int n, size_t light, rt__trace *tr, rt_color *color,
+                                   int n, size_t light, rt__trace *tr, rt_color *keep,
                                    int *blocked)
 {
     const rt__light_buffer *lb;
     double inv[3][RT_PACKET_MAX];
     uint32_t cell[RT_PACKET_MAX];
     int i;
+    /* (the filter of a white light is exactly what gets through: 1 · x = x) */
     if (s->light_buffers.per_light == NULL) {
-        for (i = 0; i < n; i++)
-            blocked[i] = rt__scene_shadow_skip(s, &rays[i], skip[i], tr, &color[i]);
+        for (i = 0; i < n; i++) {
+            keep[i] = rt_color_make(1, 1, 1);
+            blocked[i] = rt__scene_shadow_skip(s, &rays[i], skip[i], tr, &keep[i]);
+        }
         return;
     }
     lb = &s->light_buffers.per_light[light];
     rt__feeler_cells(n, dir, cell, inv);
     for (i = 0; i < n; i++)
-        blocked[i] = cell[i] == RT_LIGHT_BUFFER_NO_CELL
-                         ? rt__scene_shadow_skip(s, &rays[i], skip[i], tr, &color[i])
-                         : shadow_cell(s, &rays[i], lb, cell[i], &inv[0][i], skip[i], tr,
-                                       &color[i]);
+        if (cell[i] == RT_LIGHT_BUFFER_NO_CELL) {
+            keep[i] = rt_color_make(1, 1, 1);
+            blocked[i] = rt__scene_shadow_skip(s, &rays[i], skip[i], tr, &keep[i]);
+        } else {
+            blocked[i] = shadow_cell(s, &rays[i], lb, cell[i], &inv[0][i], skip[i], tr,
+                                     &keep[i], 0);
+        }
 }
 
 int rt__scene_shadow_skip(const rt_scene *s, const rt_ray *ray, const rt_object *skip,

@@ -119,14 +119,15 @@ RT_INTERNAL int rt__scene_shadow_light(const rt_scene *s, const rt_ray *ray, siz
                                        const rt_object *skip, rt__trace *tr, rt_color *color);
 /* rt__scene_shadow_light for n <= RT_PACKET_MAX feelers toward light
  * number `light` at once (skip[i] for feeler i), dir[0..2][i] the
- * components of rays[i].dir: blocked[i] its return value, color[i]
- * filtered as it would filter, bit for bit.  The light-buffer cells and the
+ * components of rays[i].dir: blocked[i] its return value and, when not
+ * blocked, keep[i] the filter it applies (what it does to a white light):
+ * rt_color_mul(c, keep[i]) is its filtered c, bit for bit.  The light-buffer cells and the
  * slab-test reciprocals of all of them are formed in vector loops
  * (rt__feeler_cells); each feeler then walks its cell. */
 RT_INTERNAL void rt__scene_shadow_light_packet(const rt_scene *s, const rt_ray *rays,
                                                const double *const dir[3],
                                                const rt_object *const *skip, int n, size_t light,
-                                               rt__trace *tr, rt_color *color, int *blocked);
+                                               rt__trace *tr, rt_color *keep, int *blocked);
 /* For n <= RT_PACKET_MAX feeler directions dir[0..2][i] (pointing at the
  * light): cell[i] = rt__light_buffer_cell(−dir), and inv[a][i] the
  * reciprocals rt__bvh_ray_init would form, bit for bit, in vector loops. */

@@ -465,21 +465,25 @@ void rt__shade_packet(const rt_scene *s, const rt_ray *rays, int n, int grid_w,
             fdir.y[m] = fl.dir.y[j];
             fdir.z[m] = fl.dir.z[j];
             skip[m] = ls.skip_of[j];
-            light[m] = color;
             cj[m] = j;
             who[m++] = ls.lit[j];
         }
         tr->stats.shadow_rays += (uint64_t)m;
-        if (feeler_packets)
+        if (feeler_packets) {
+            for (j = 0; j < m; j++)
+                light[j] = color;
             shadow_groups(s, feeler, skip, sf, who, m, tr, light, blocked);
-        else {          /* light buffers, or a tree too small for packets */
+        } else {        /* light buffers, or a tree too small for packets */
             const double *const fdp[3] = {fdir.x, fdir.y, fdir.z};
             rt__scene_shadow_light_packet(s, feeler, fdp, skip, m, l, tr, light, blocked);
         }
         for (j = 0; j < m; j++)
-            if (!blocked[j])
-                light_term(ls.mat_of[cj[j]], fl.lambert[cj[j]], fl.phong[cj[j]], light[j],
+            if (!blocked[j]) {
+                /* (the light buffers give the filter, applied here) */
+                rt_color lj = feeler_packets ? light[j] : rt_color_mul(color, light[j]);
+                light_term(ls.mat_of[cj[j]], fl.lambert[cj[j]], fl.phong[cj[j]], lj,
                            &out[who[j]]);
+            }
     }
     /* (surface_end's first test inline: most surfaces spawn nothing, and a
      * call that returns a colour goes through memory) */
