@@ -4,9 +4,7 @@
 #include <string.h>
 #include "scene/scene.h"
 #include "core/vector.h"
-#if defined(__SSE2__)
-#include <emmintrin.h>
-#endif
+#include "scene/enter2.h"
 #include "shapes/sphere.h"
 #include "shapes/plane.h"
 
@@ -630,45 +628,6 @@ void rt__closest_test(const rt_object *o, const rt_ray *ray, rt__trace *tr, rt__
 }
 
 
-/* rt__bvh_enter of the two children l, r of an inner node for one ray, into
- * t[0], t[1]: the same operations side by side.  With SSE2 (every x86-64)
- * the lanes are one register's two doubles, and max/min are MAXPD/MINPD,
- * which return their second operand unless the first is greater (less),
- * as rt__bvh_enter's comparisons do (NaN included); the floats widen
- * exactly.  (packet_enter2 in packet.c does the same for packets.) */
-#if defined(__SSE2__)
-static inline void bvh_enter2(const rt__bvh_node *l, const rt__bvh_node *r,
-                              const rt__bvh_ray *br, double tmax, double t[2])
-{
-    const __m128d slack = _mm_set1_pd(RT_BVH_SLAB_SLACK);
-    const float *fl = l->lo, *fr = r->lo;   /* lo then hi, as in rt__bvh_enter */
-    __m128d t0 = _mm_setzero_pd(), t1 = _mm_set1_pd(tmax);
-    int a;
-    for (a = 0; a < 3; a++) {
-        const __m128d o = _mm_set1_pd(br->o[a]), inv = _mm_set1_pd(br->inv[a]);
-        __m128d fn = _mm_cvtps_pd(_mm_unpacklo_ps(_mm_load_ss(&fl[br->near[a]]),
-                                                  _mm_load_ss(&fr[br->near[a]])));
-        __m128d ff = _mm_cvtps_pd(_mm_unpacklo_ps(_mm_load_ss(&fl[br->far[a]]),
-                                                  _mm_load_ss(&fr[br->far[a]])));
-        __m128d tn = _mm_mul_pd(_mm_sub_pd(fn, o), inv);
-        __m128d tf = _mm_mul_pd(_mm_mul_pd(_mm_sub_pd(ff, o), inv), slack);
-        t0 = _mm_max_pd(tn, t0);
-        t1 = _mm_min_pd(tf, t1);
-    }
-    {
-        __m128d met = _mm_cmple_pd(t0, t1);   /* t0 <= t1 ? t0 : inf */
-        _mm_storeu_pd(t, _mm_or_pd(_mm_and_pd(met, t0),
-                                   _mm_andnot_pd(met, _mm_set1_pd(INFINITY))));
-    }
-}
-#else
-static inline void bvh_enter2(const rt__bvh_node *l, const rt__bvh_node *r,
-                              const rt__bvh_ray *br, double tmax, double t[2])
-{
-    t[0] = rt__bvh_enter(l, br, tmax);
-    t[1] = rt__bvh_enter(r, br, tmax);
-}
-#endif
 
 int rt__scene_closest_deferred(const rt_scene *s, const rt_ray *ray, rt__closest *out,
                                rt__trace *tr)
@@ -834,6 +793,25 @@ int rt__scene_shadow(const rt_scene *s, const rt_ray *ray, rt__trace *tr, rt_col
  * proves it missed (the same verdict as rt__shadow_test).  Inlined into both
  * callers: called per feeler, its register saves and restores were a fifth
  * of its cost. */
+/* rt__bvh_enter(n, r, tmax) < INFINITY without r->near, r->far: each
+ * axis's near and far plane picked by inv's sign, as they are (the same
+ * products, so the same verdict; NaN from 0 · ∞ constrains nothing, as
+ * there).  Setting up near and far per feeler cost more than the selects. */
+static inline int enters_by_sign(const rt__bvh_node *n, const rt__bvh_ray *r, double tmax)
+{
+    const float *f = n->lo;    /* lo[0..2] then hi[0..2] */
+    double t0 = 0, t1 = tmax;
+    int a;
+    for (a = 0; a < 3; a++) {
+        double lo = (f[a] - r->o[a]) * r->inv[a], hi = (f[3 + a] - r->o[a]) * r->inv[a];
+        double tn = r->inv[a] < 0 ? hi : lo;
+        double tf = (r->inv[a] < 0 ? lo : hi) * RT_BVH_SLAB_SLACK;
+        if (tn > t0) t0 = tn;
+        if (tf < t1) t1 = tf;
+    }
+    return t0 <= t1;
+}
+
 #if defined(__GNUC__)
 #  define RT_SCENE_INLINE __attribute__((always_inline)) inline
 #else
@@ -842,13 +820,17 @@ int rt__scene_shadow(const rt_scene *s, const rt_ray *ray, rt__trace *tr, rt_col
 static RT_SCENE_INLINE int shadow_cell(const rt_scene *s, const rt_ray *ray,
                                        const rt__light_buffer *lb, uint32_t cell,
                                        const double *inv, const rt_object *skip,
-                                       rt__trace *tr, rt_color *color)
+                                       rt__trace *tr, rt_color *color, int filter)
 {
     rt_color keep = rt_color_make(1, 1, 1);
     rt__bvh_ray br;
     uint32_t k = lb->start[cell], end = lb->start[cell + 1];
     size_t i;
     int a;
+    /* the loose objects: first those dismissed without a call (the
+     * common case: the floor, which a feeler above it does not cross),
+     * then from the first one that needs its test (a loop with calls in it
+     * moved a dozen registers in and out around it for every feeler) */
     for (i = 0; i < s->loose_count; i++) {
         const rt_object *o = s->loose[i];
         if (o == skip)
@@ -857,33 +839,41 @@ static RT_SCENE_INLINE int shadow_cell(const rt_scene *s, const rt_ray *ray,
             tr->stats.shape_tests[RT_SHAPE_PLANE]++;
             continue;
         }
-        if (rt__shadow_test(s, o, ray, tr, &keep))
-            return 1;
+        break;
     }
+    if (i < s->loose_count)
+        for (; i < s->loose_count; i++) {
+            const rt_object *o = s->loose[i];
+            if (o == skip)
+                continue;
+            if (o->kind == RT_SHAPE_PLANE && o->casts_shadow && !plane_may_hit(o, ray, 1.0)) {
+                tr->stats.shape_tests[RT_SHAPE_PLANE]++;
+                continue;
+            }
+            if (rt__shadow_test(s, o, ray, tr, &keep))
+                return 1;
+        }
     if (k == end) {
-        *color = rt_color_mul(*color, keep);
+        *color = filter ? rt_color_mul(*color, keep) : keep;
         return 0;
     }
     if (inv == NULL) {
         rt__bvh_ray_init(&br, ray->start, ray->dir);    /* (3 divisions) */
     } else {
         br.o[0] = ray->start.x; br.o[1] = ray->start.y; br.o[2] = ray->start.z;
-        for (a = 0; a < 3; a++) {
-            br.inv[a] = inv[a * RT_PACKET_MAX];
-            br.near[a] = br.inv[a] < 0 ? 3 + a : a;
-            br.far[a] = br.inv[a] < 0 ? a : 3 + a;
-        }
+        for (a = 0; a < 3; a++)
+            br.inv[a] = inv[a * RT_PACKET_MAX];     /* (near, far: not read) */
     }
     /* in increasing index: the order of the BVH's depth-first walk, so the
      * filtered light is the same product */
     for (; k < end; k++) {
         const rt_object *o = s->bvh_objects[lb->items[k]];
-        if (o == skip || rt__bvh_enter(&s->light_buffers.boxes[lb->items[k]], &br, 1.0) == INFINITY)
+        if (o == skip || !enters_by_sign(&s->light_buffers.boxes[lb->items[k]], &br, 1.0))
             continue;
         if (rt__shadow_test(s, o, ray, tr, &keep))
             return 1;
     }
-    *color = rt_color_mul(*color, keep);
+    *color = filter ? rt_color_mul(*color, keep) : keep;
     return 0;
 }
 
@@ -897,7 +887,7 @@ int rt__scene_shadow_light(const rt_scene *s, const rt_ray *ray, size_t light,
     cell = rt__light_buffer_cell(rt_vec3_neg(ray->dir));
     if (cell == RT_LIGHT_BUFFER_NO_CELL)
         return rt__scene_shadow_skip(s, ray, skip, tr, color);
-    return shadow_cell(s, ray, &s->light_buffers.per_light[light], cell, NULL, skip, tr, color);
+    return shadow_cell(s, ray, &s->light_buffers.per_light[light], cell, NULL, skip, tr, color, 1);
 }
 
 /* For n feelers with directions d[0..2][i], the parts of
@@ -981,25 +971,31 @@ void rt__feeler_cells(int n, const double *const dir[3], uint32_t *cell,
 
 void rt__scene_shadow_light_packet(const rt_scene *s, const rt_ray *rays,
                                    const double *const dir[3], const rt_object *const *skip,
-                                   int n, size_t light, rt__trace *tr, rt_color *color,
+                                   int n, size_t light, rt__trace *tr, rt_color *keep,
                                    int *blocked)
 {
     const rt__light_buffer *lb;
     double inv[3][RT_PACKET_MAX];
     uint32_t cell[RT_PACKET_MAX];
     int i;
+    /* (the filter of a white light is exactly what gets through: 1 · x = x) */
     if (s->light_buffers.per_light == NULL) {
-        for (i = 0; i < n; i++)
-            blocked[i] = rt__scene_shadow_skip(s, &rays[i], skip[i], tr, &color[i]);
+        for (i = 0; i < n; i++) {
+            keep[i] = rt_color_make(1, 1, 1);
+            blocked[i] = rt__scene_shadow_skip(s, &rays[i], skip[i], tr, &keep[i]);
+        }
         return;
     }
     lb = &s->light_buffers.per_light[light];
     rt__feeler_cells(n, dir, cell, inv);
     for (i = 0; i < n; i++)
-        blocked[i] = cell[i] == RT_LIGHT_BUFFER_NO_CELL
-                         ? rt__scene_shadow_skip(s, &rays[i], skip[i], tr, &color[i])
-                         : shadow_cell(s, &rays[i], lb, cell[i], &inv[0][i], skip[i], tr,
-                                       &color[i]);
+        if (cell[i] == RT_LIGHT_BUFFER_NO_CELL) {
+            keep[i] = rt_color_make(1, 1, 1);
+            blocked[i] = rt__scene_shadow_skip(s, &rays[i], skip[i], tr, &keep[i]);
+        } else {
+            blocked[i] = shadow_cell(s, &rays[i], lb, cell[i], &inv[0][i], skip[i], tr,
+                                     &keep[i], 0);
+        }
 }
 
 int rt__scene_shadow_skip(const rt_scene *s, const rt_ray *ray, const rt_object *skip,
