@@ -38,13 +38,15 @@ static void make_packet(rt_ray *rays, int n, rt_vec3 start, rt_vec3 dir, double 
                                                   dir.z + uniform(-spread, spread)));
 }
 
-static void check_packet(const rt_scene *s, const rt_ray *rays, int n, long *hits)
+/* rt__scene_closest_packet (grid_w > 0: a camera grid of grid_w columns)
+ * against one ray at a time, field by field; adds the hits to *hits. */
+static void check_packet(const rt_scene *s, const rt_ray *rays, int n, int grid_w, long *hits)
 {
     rt__closest got[RT_PACKET_MAX], want;
     int found[RT_PACKET_MAX], i;
     rt__trace tr;
     rt__trace_init(&tr);
-    rt__scene_closest_packet(s, rays, n, 0, got, found, &tr);
+    rt__scene_closest_packet(s, rays, n, grid_w, got, found, &tr);
     for (i = 0; i < n; i++) {
         int f = rt__scene_closest_deferred(s, &rays[i], &want, &tr);
         assert_int_equal(found[i], f);
@@ -81,7 +83,7 @@ static void packets_find_the_hits_of_one_by_one_traversal(void **state)
          * directions change sign on an axis (traced one by one) */
         double spread = k % 3 == 0 ? 1e-3 : k % 3 == 1 ? 0.05 : 1.0;
         make_packet(rays, n, start, rt_vec3_scale(dir, 1.0 / 40), spread);
-        check_packet(s, rays, n, &hits);
+        check_packet(s, rays, n, 0, &hits);
     }
     assert_true(hits > 5000);
     rt_scene_destroy(s);
@@ -98,16 +100,16 @@ static void packets_with_axis_aligned_or_diverging_rays_fall_back_exactly(void *
     for (i = 0; i < RT_PACKET_MAX; i++)
         rays[i] = rt_ray_make(rt_vec3_make(0, 0, 40),
                               rt_vec3_make(i * 0.01, 0, -1));
-    check_packet(s, rays, RT_PACKET_MAX, &hits);
+    check_packet(s, rays, RT_PACKET_MAX, 0, &hits);
     /* different start points */
     for (i = 0; i < RT_PACKET_MAX; i++)
         rays[i] = rt_ray_make(rt_vec3_make(i * 0.1, 0.3, 40), rt_vec3_make(0.01, 0.02, -1));
-    check_packet(s, rays, RT_PACKET_MAX, &hits);
+    check_packet(s, rays, RT_PACKET_MAX, 0, &hits);
     /* one ray, and a packet whose every ray misses everything */
-    check_packet(s, rays, 1, &hits);
+    check_packet(s, rays, 1, 0, &hits);
     for (i = 0; i < RT_PACKET_MAX; i++)
         rays[i] = rt_ray_make(rt_vec3_make(0, 0, 100), rt_vec3_make(0.01 * i + 0.1, 0.1, 1));
-    check_packet(s, rays, RT_PACKET_MAX, &hits);
+    check_packet(s, rays, RT_PACKET_MAX, 0, &hits);
     rt_scene_destroy(s);
 }
 
@@ -407,7 +409,7 @@ static void packets_over_a_floor_with_overflowing_generic_rays_match_one_by_one(
         rt_vec3 start = rt_vec3_make(uniform(-300, 300), uniform(-300, 300), uniform(2, 30));
         rt_vec3 dir = rt_vec3_make(uniform(-1, 1), uniform(-1, 1), -1);
         make_packet(rays, RT_PACKET_MAX, start, dir, 0.05);
-        check_packet(s, rays, RT_PACKET_MAX, &hits);
+        check_packet(s, rays, RT_PACKET_MAX, 0, &hits);
     }
     assert_true(hits > 5000);
     rt_scene_destroy(s);
@@ -465,7 +467,7 @@ static void packets_over_similar_spheres_and_floors_match_one_by_one(void **stat
         rt_vec3 dir = rt_vec3_sub(rt_vec3_make(uniform(-5, 5), uniform(-5, 5), uniform(-5, 5)),
                                   start);
         make_packet(rays, n, start, rt_vec3_scale(dir, 1.0 / 60), k % 2 ? 1e-3 : 0.02);
-        check_packet(s, rays, n, &hits);
+        check_packet(s, rays, n, 0, &hits);
         /* feelers from near one point toward a light */
         for (i = 0; i < n; i++) {
             rt_vec3 o = rt_vec3_make(start.x * 0.2 + uniform(-0.05, 0.05),
@@ -514,9 +516,7 @@ static void camera_grids_have_their_extremes_at_the_corners(void **state)
         for (qy = 0; qy * B < height; qy += P * 7)
             for (qx = 0; qx * B < width; qx += P * 5) {
                 rt_ray rays[RT_PACKET_MAX];
-                rt__closest got[RT_PACKET_MAX];
-                int found[RT_PACKET_MAX], n = 0, w = 0, bx, by, a, i;
-                rt__trace tr;
+                int n = 0, w = 0, bx, by, a, i;
                 for (by = qy; by < qy + P && by * B < height; by++)
                     for (bx = qx, w = 0; bx < qx + P && bx * B < width; bx++, w++)
                         rays[n++] = rt__camera_frame_ray(&f, bx * B + 0.5 * B, by * B + 0.5 * B);
@@ -537,18 +537,7 @@ static void camera_grids_have_their_extremes_at_the_corners(void **state)
                     assert_true(lo == clo && hi == chi);
                 }
                 grids++;
-                rt__trace_init(&tr);
-                rt__scene_closest_packet(s, rays, n, w, got, found, &tr);
-                for (i = 0; i < n; i++) {
-                    rt__closest want;
-                    int f1 = rt__scene_closest_deferred(s, &rays[i], &want, &tr);
-                    assert_int_equal(found[i], f1);
-                    if (f1) {
-                        assert_true(got[i].hit.t == want.hit.t && got[i].object == want.object);
-                        hits++;
-                    }
-                }
-                rt__trace_release(&tr);
+                check_packet(s, rays, n, w, &hits);
             }
     }
     assert_true(grids > 3000 && hits > 1000);
@@ -629,24 +618,11 @@ static void camera_grids_over_a_floor_with_overflowing_generic_rays_match_one_by
         for (qy = 0; qy < height; qy += P)
             for (qx = 0; qx < width; qx += P) {
                 rt_ray rays[RT_PACKET_MAX];
-                rt__closest got[RT_PACKET_MAX];
-                int found[RT_PACKET_MAX], n = 0, bx, by, i;
-                rt__trace tr;
+                int n = 0, bx, by;
                 for (by = qy; by < qy + P; by++)
                     for (bx = qx; bx < qx + P; bx++)
                         rays[n++] = rt__camera_frame_ray(&f, bx + 0.5, by + 0.5);
-                rt__trace_init(&tr);
-                rt__scene_closest_packet(s, rays, n, P, got, found, &tr);
-                for (i = 0; i < n; i++) {
-                    rt__closest want;
-                    int f1 = rt__scene_closest_deferred(s, &rays[i], &want, &tr);
-                    assert_int_equal(found[i], f1);
-                    if (f1) {
-                        assert_true(got[i].hit.t == want.hit.t && got[i].object == want.object);
-                        hits++;
-                    }
-                }
-                rt__trace_release(&tr);
+                check_packet(s, rays, n, P, &hits);
             }
     }
     assert_true(hits > 40 * 64 * 48 / 2);

@@ -811,6 +811,21 @@ static inline int enters_by_sign(const rt__bvh_node *n, const rt__bvh_ray *r, do
     }
     return t0 <= t1;
 }
+/* A loose object a feeler toward the light need not test: the one it
+ * leaves, or a plane it provably does not cross before t = 1 (counted as
+ * the plane test it is). */
+static inline int loose_dismissed(const rt_object *o, const rt_object *skip, const rt_ray *ray,
+                                  rt__trace *tr)
+{
+    if (o == skip)
+        return 1;
+    if (o->kind == RT_SHAPE_PLANE && o->casts_shadow && !plane_may_hit(o, ray, 1.0)) {
+        tr->stats.shape_tests[RT_SHAPE_PLANE]++;
+        return 1;
+    }
+    return 0;
+}
+
 
 #if defined(__GNUC__)
 #  define RT_SCENE_INLINE __attribute__((always_inline)) inline
@@ -831,28 +846,13 @@ static RT_SCENE_INLINE int shadow_cell(const rt_scene *s, const rt_ray *ray,
      * common case: the floor, which a feeler above it does not cross),
      * then from the first one that needs its test (a loop with calls in it
      * moved a dozen registers in and out around it for every feeler) */
-    for (i = 0; i < s->loose_count; i++) {
-        const rt_object *o = s->loose[i];
-        if (o == skip)
-            continue;
-        if (o->kind == RT_SHAPE_PLANE && o->casts_shadow && !plane_may_hit(o, ray, 1.0)) {
-            tr->stats.shape_tests[RT_SHAPE_PLANE]++;
-            continue;
-        }
-        break;
-    }
+    for (i = 0; i < s->loose_count && loose_dismissed(s->loose[i], skip, ray, tr); i++)
+        ;
     if (i < s->loose_count)
-        for (; i < s->loose_count; i++) {
-            const rt_object *o = s->loose[i];
-            if (o == skip)
-                continue;
-            if (o->kind == RT_SHAPE_PLANE && o->casts_shadow && !plane_may_hit(o, ray, 1.0)) {
-                tr->stats.shape_tests[RT_SHAPE_PLANE]++;
-                continue;
-            }
-            if (rt__shadow_test(s, o, ray, tr, &keep))
+        for (; i < s->loose_count; i++)
+            if (!loose_dismissed(s->loose[i], skip, ray, tr) &&
+                rt__shadow_test(s, s->loose[i], ray, tr, &keep))
                 return 1;
-        }
     if (k == end) {
         *color = filter ? rt_color_mul(*color, keep) : keep;
         return 0;
